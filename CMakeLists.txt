@@ -1,0 +1,93 @@
+cmake_minimum_required(VERSION 3.22)
+project(soilbin VERSION 0.1.0 LANGUAGES CXX)
+
+# soilbin: a 2D bonded-disc DEM of a vibrating subsoiler cracking cohesive soil.
+# Layout: bonds/ (the shared contact and bond law), src/ (scenario, packing,
+# engines, simulation, observers, cli), tests/ (mirrors src/ and bonds/).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SOILBIN_TESTS "Build the Catch2 test suite" ON)
+option(SOILBIN_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# Reproducible floating point: no fused multiply-add contraction, so that a
+# run gives the same bits whatever the compiler decides to fuse.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(SOILBIN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_library(soilbin_core STATIC
+  bonds/bond_table.cpp
+  src/scenario/derived.cpp
+  src/scenario/load_scenario.cpp
+  src/scenario/toml_reader.cpp
+  src/scenario/overrides.cpp
+  src/geometry/convex_polygon.cpp
+  src/geometry/arc_pieces.cpp
+  src/motion/motion.cpp
+  src/packing/lattice_packing.cpp
+  src/packing/file_packing.cpp
+  src/packing/rows_packing.cpp
+  src/state/world.cpp
+  src/engines/reference/neighbour_list.cpp
+  src/geometry/rigid_surfaces.cpp
+  src/engines/reference/reference_engine.cpp
+  src/engines/make_engine.cpp
+  src/simulation/prepare_packing.cpp
+  src/simulation/run_simulation.cpp
+  src/observers/atomic_file.cpp
+  src/observers/summary_json.cpp
+  src/observers/timeseries_csv.cpp
+  src/observers/final_state_csv.cpp
+  src/observers/progress.cpp
+  src/cli/commands.cpp
+)
+# libfccp's header trips a GCC 12 warning about its own strncpy.
+set_source_files_properties(src/packing/file_packing.cpp PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
+target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+target_link_libraries(soilbin_core PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+                      CLI11::CLI11 OpenMP::OpenMP_CXX)
+
+add_executable(soilbin src/cli/main.cpp)
+target_link_libraries(soilbin PRIVATE soilbin_core)
+
+if(SOILBIN_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+  add_executable(soilbin_tests
+    tests/main.cpp
+    tests/bonds/contact_law_test.cpp
+    tests/bonds/implicit_damping_test.cpp
+    tests/scenario/load_scenario_test.cpp
+    tests/scenario/derived_test.cpp
+    tests/geometry/convex_polygon_test.cpp
+    tests/motion/motion_test.cpp
+    tests/packing/packing_test.cpp
+    tests/engines/reference/neighbour_list_test.cpp
+    tests/engines/reference/micro_cases_test.cpp
+    tests/engines/reference/rest_stability_test.cpp
+    tests/simulation/paper_scenarios_test.cpp
+    tests/cli/cli_test.cpp
+  )
+  target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)
+  target_compile_definitions(soilbin_tests PRIVATE
+    SOILBIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SOILBIN_BINARY="$<TARGET_FILE:soilbin>")
+  add_dependencies(soilbin_tests soilbin)
+  catch_discover_tests(soilbin_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()

@@ -1,0 +1,31 @@
+# The two set-up commands of the README, for a fresh clone on Debian 12 (as root).
+#   make run   install dependencies, build Release, run the default paper scenario
+#   make test  install dependencies, build, run the test suite through ctest
+BUILD_DIR ?= build
+SCENARIO  ?= scenarios/paper/two-curved-shanks.toml
+JOBS      ?= $(shell nproc)
+DEBIAN_PACKAGES = build-essential cmake libbox2d-dev libeigen3-dev catch2 libfccp-dev \
+                  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libcairo2-dev libbenchmark-dev
+
+.PHONY: deps build run test clean
+
+deps:
+	@missing=$$(for p in $(DEBIAN_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:$$missing"; \
+	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	fi
+
+build: deps
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+run: build
+	$(BUILD_DIR)/soilbin run $(SCENARIO) --threads $(JOBS)
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD_DIR)
