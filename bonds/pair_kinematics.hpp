@@ -1,0 +1,66 @@
+#pragma once
+// From two bodies' positions and velocities to the scalar kinematics the law
+// needs (bonds/contact_law.hpp), and from the law's scalar forces back to
+// forces and torques on the bodies. Shared by both engines so that they agree
+// on every sign.
+#include <cmath>
+
+#include "bonds/contact_law.hpp"
+#include "geometry/vec2.hpp"
+
+namespace soilbin::bonds {
+
+struct ContactFrame {
+    Vec2 n{};  // unit normal from body i towards body j
+    Vec2 t{};  // perp(n)
+};
+
+// Disc i and disc j. `distance_m` is |x_j - x_i| (> 0), computed by the caller
+// that already has it from the neighbour test.
+inline PairKinematics disc_disc_kinematics(Vec2 xi, Vec2 xj, Vec2 vi, Vec2 vj, double wi, double wj,
+                                           double ri, double rj, double distance_m,
+                                           ContactFrame& frame) {
+    frame.n = (1.0 / distance_m) * (xj - xi);
+    frame.t = perp(frame.n);
+    const Vec2 dv = vj - vi;
+    PairKinematics k;
+    k.sum_radii_m = ri + rj;
+    k.delta_m = ri + rj - distance_m;                     // eq. 1's overlap term
+    k.vn_m_per_s = dot(dv, frame.n);
+    k.vt_m_per_s = dot(dv, frame.t) - (wi * ri + wj * rj);
+    return k;
+}
+
+// Disc i against a rigid surface (wall or tool) that translates at v_body.
+// n points from the disc centre to the closest surface point, at `gap_m` from
+// the centre (the overlap is r_i - gap).
+inline PairKinematics disc_rigid_kinematics(Vec2 n, Vec2 vi, double wi, double ri, double gap_m,
+                                            Vec2 v_body, ContactFrame& frame) {
+    frame.n = n;
+    frame.t = perp(n);
+    const Vec2 dv = v_body - vi;
+    PairKinematics k;
+    k.sum_radii_m = ri;
+    k.delta_m = ri - gap_m;
+    k.vn_m_per_s = dot(dv, n);
+    k.vt_m_per_s = dot(dv, frame.t) - wi * ri;
+    return k;
+}
+
+// The force on body i (body j gets its negative) and the torques; both discs
+// of a pair turn the same way under a tangential force.
+struct PairLoad {
+    Vec2 force_on_i_N{};
+    double torque_i_Nm = 0.0;
+    double torque_j_Nm = 0.0;
+};
+
+inline PairLoad pair_load(const ContactFrame& frame, const PairForce& f, double ri, double rj) {
+    PairLoad load;
+    load.force_on_i_N = f.fs_N * frame.t - f.fn_N * frame.n;
+    load.torque_i_Nm = ri * f.fs_N;
+    load.torque_j_Nm = rj * f.fs_N;
+    return load;
+}
+
+}  // namespace soilbin::bonds
