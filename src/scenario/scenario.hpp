@@ -1,0 +1,101 @@
+#pragma once
+// A validated scenario: everything a run needs, in SI units, read from a TOML
+// file under scenarios/ (see docs/scenario-format.md for every key).
+//
+// Coordinates: x = 0 at the bin centre, y = 0 at the initial soil surface,
+// y negative downwards. The bin spans x in [-width/2, +width/2], y >= -depth.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "geometry/vec2.hpp"
+
+namespace soilbin {
+
+struct RunSettings {
+    double duration_s = 0.0;          // simulated time after settling
+    double dt_s = 0.0;                // time step
+    std::uint64_t seed = 1;           // drives every random choice (lattice mix)
+    double gravity_m_per_s2 = 9.81;   // acts in -y
+    double output_every_s = 1e-3;     // timeseries.csv sampling interval
+    double global_damping_per_s = 0;  // viscous damping of the run itself (0: none, as in the paper)
+};
+
+struct BinSettings {
+    double width_m = 0.0;
+    double depth_m = 0.0;
+    double wall_friction_deg = 0.0;   // disc-wall friction; walls carry no cohesion
+};
+
+enum class PackingKind { lattice, rows, file };
+
+struct PackingSettings {
+    PackingKind kind = PackingKind::lattice;
+    std::vector<double> diameters_m;   // one entry per element type
+    std::vector<double> masses_kg;     // same length as diameters_m
+    std::vector<double> fractions;     // lattice, rows: number fraction of each type, sums to 1
+    std::filesystem::path file;        // file: CSV of x_m, y_m, r_m (absolute after loading)
+    double spacing_m = 0.0;            // lattice: centre spacing in a row (0: the largest diameter)
+    double fill_height_m = 0.0;        // lattice, rows: height filled above the floor before settling
+    double settle_s = 0.0;             // longest settling time (0: no settling)
+    double settle_ke_per_disc_J = 1e-8;    // settling ends once the mean kinetic energy falls below
+    double settle_damping_per_s = 10.0;    // viscous damping during settling only
+    double settle_friction_deg = 0.0;      // friction between discs and with the walls while settling
+};
+
+enum class DampingScheme {
+    implicit_per_disc,  // default: each disc's own dashpot terms are implicit (docs/numerics.md)
+    explicit_paper,     // the literal explicit update; refused above its own stability bound
+};
+
+struct ContactSettings {
+    double kn_N_per_m = 0.0;     // k_np: normal spring in compression (eq. 2)
+    double kt_N_per_m = 0.0;     // k_t: normal spring in tension (eq. 3)
+    double ks_N_per_m = 0.0;     // k_sp: tangential spring (eq. 4)
+    double friction_deg = 0.0;   // phi (eqs. 5, 9, 10)
+    double cohesion_N = 0.0;     // C (eqs. 5, 6)
+    double dc = 0.0;             // d_c: coefficient for tensile failure (eq. 1), in (0, 1)
+    // Dashpots; a negative value means "derive it as sqrt(2 m_2 k)" (section 2.5).
+    double eta_n_Ns_per_m = -1.0;
+    double eta_t_Ns_per_m = -1.0;
+    double eta_s_Ns_per_m = -1.0;
+    DampingScheme damping = DampingScheme::implicit_per_disc;
+};
+
+// One convex piece of a tool, vertices counter-clockwise, in metres, at the
+// tool's nominal position (motion offset zero).
+struct ConvexPiece {
+    std::vector<Vec2> vertices_m;
+};
+
+enum class MotionKind { fixed, sine, linear };
+
+struct MotionSettings {
+    MotionKind kind = MotionKind::fixed;
+    double amplitude_m = 0.0;          // sine: displacement -A cos(2 pi f (t - t0))
+    double frequency_Hz = 0.0;         // sine
+    double start_s = 0.0;              // t0
+    double duration_s = 0.0;           // T: the motion acts during [t0, t0 + T]
+    Vec2 velocity_m_per_s{};           // linear: constant velocity during [t0, t0 + T]
+};
+
+struct ToolSettings {
+    std::string name;
+    std::vector<ConvexPiece> pieces;   // polygons and arcs, already split into convex pieces
+    MotionSettings motion;
+    double friction_deg = 0.0;         // disc-tool friction; tools carry no cohesion
+};
+
+struct Scenario {
+    std::string name;                  // results go to results/<name>/ by default
+    std::string description;
+    std::filesystem::path source_file; // the TOML file it came from
+    RunSettings run;
+    BinSettings bin;
+    PackingSettings packing;
+    ContactSettings contact;
+    std::vector<ToolSettings> tools;
+};
+
+}  // namespace soilbin
