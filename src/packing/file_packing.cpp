@@ -1,0 +1,36 @@
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <libfccp/csv.h>
+
+#include "packing/packing.hpp"
+
+namespace soilbin {
+
+Discs file_packing(const Scenario& s) {
+    const std::string path = s.packing.file.string();
+    Discs discs;
+    try {
+        io::CSVReader<3, io::trim_chars<' ', '\t'>, io::no_quote_escape<','>, io::throw_on_overflow,
+                      io::single_and_empty_line_comment<'#'>>
+            in(path);
+        in.read_header(io::ignore_extra_column, "x_m", "y_m", "r_m");
+        double x = 0, y = 0, r = 0;
+        while (in.read_row(x, y, r)) {
+            int type = -1;
+            for (std::size_t t = 0; t < s.packing.diameters_m.size(); ++t)
+                if (std::fabs(2.0 * r - s.packing.diameters_m[t]) < 2e-9) type = static_cast<int>(t);
+            if (type < 0)
+                throw std::runtime_error(path + ":" + std::to_string(in.get_file_line()) + ": r_m = " +
+                                         std::to_string(r) + " m is not half of any packing.diameters_m");
+            discs.add({x, y}, r, s.packing.masses_kg[type], static_cast<std::uint8_t>(type));
+        }
+    } catch (const io::error::base& e) {
+        throw std::runtime_error(std::string("packing file: ") + e.what());
+    }
+    if (discs.size() == 0) throw std::runtime_error(path + ": packing file holds no discs");
+    return discs;
+}
+
+}  // namespace soilbin

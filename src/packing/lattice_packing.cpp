@@ -1,0 +1,72 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+
+#include "geometry/rigid_surfaces.hpp"
+#include "packing/packing.hpp"
+#include "packing/split_mix.hpp"
+
+namespace soilbin {
+
+namespace {
+
+std::vector<Vec2> lattice_sites(const Scenario& s) {
+    const PackingSettings& p = s.packing;
+    const double d_max = *std::max_element(p.diameters_m.begin(), p.diameters_m.end());
+    const double spacing = p.spacing_m > 0.0 ? p.spacing_m : d_max;
+    const double row_height = spacing * std::sqrt(3.0) / 2.0;
+    const double half_width = 0.5 * s.bin.width_m;
+    const double y_floor = -s.bin.depth_m;
+    const double y_top = y_floor + p.fill_height_m;
+    std::vector<Vec2> sites;
+    for (int row = 0;; ++row) {
+        const double y = y_floor + 0.5 * d_max + row * row_height;
+        if (y + 0.5 * d_max > y_top) break;
+        const double x0 = -half_width + 0.5 * d_max + ((row % 2) ? 0.5 * spacing : 0.0);
+        for (double x = x0; x + 0.5 * d_max <= half_width + 1e-12; x += spacing) sites.push_back({x, y});
+    }
+    return sites;
+}
+
+// Element types in exact proportions (rounded), in a seeded random order.
+std::vector<std::uint8_t> shuffled_types(const PackingSettings& p, std::size_t count, std::uint64_t seed) {
+    std::vector<std::uint8_t> types;
+    types.reserve(count);
+    double cumulative = 0.0;
+    for (std::size_t t = 0; t < p.fractions.size(); ++t) {
+        cumulative += p.fractions[t];
+        const auto until = t + 1 == p.fractions.size() ? count : static_cast<std::size_t>(std::llround(cumulative * count));
+        while (types.size() < std::min(until, count)) types.push_back(static_cast<std::uint8_t>(t));
+    }
+    SplitMix64 rng(seed);
+    for (std::size_t k = types.size(); k > 1; --k) std::swap(types[k - 1], types[rng.below(k)]);
+    return types;
+}
+
+}  // namespace
+
+Discs lattice_packing(const Scenario& s) {
+    const std::vector<Vec2> sites = lattice_sites(s);
+    const std::vector<std::uint8_t> types = shuffled_types(s.packing, sites.size(), s.run.seed);
+    const std::vector<Tool> tools = tools_at_start(s);
+    Discs discs;
+    for (std::size_t k = 0; k < sites.size(); ++k) {
+        const double r = 0.5 * s.packing.diameters_m[types[k]];
+        const bool in_tool = std::any_of(tools.begin(), tools.end(),
+                                         [&](const Tool& tool) { return tool_surface(tool, sites[k], r).has_value(); });
+        if (!in_tool) discs.add(sites[k], r, s.packing.masses_kg[types[k]], types[k]);
+    }
+    return discs;
+}
+
+Discs initial_packing(const Scenario& s) {
+    switch (s.packing.kind) {
+        case PackingKind::lattice: return lattice_packing(s);
+        case PackingKind::rows: return rows_packing(s);
+        case PackingKind::file: return file_packing(s);
+    }
+    return {};
+}
+
+}  // namespace soilbin

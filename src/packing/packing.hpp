@@ -1,0 +1,29 @@
+#pragma once
+// Initial disc arrangements, before settling (simulation/prepare_packing.hpp).
+#include "scenario/scenario.hpp"
+#include "state/world.hpp"
+
+namespace soilbin {
+
+// A triangular lattice filling the bin up to packing.fill_height_m above the
+// floor, centre spacing packing.spacing_m (default: the largest diameter, so
+// that no two discs overlap), element types drawn in the exact proportions of
+// packing.fractions and shuffled with run.seed. Discs overlapping a tool at
+// its starting pose are left out.
+Discs lattice_packing(const Scenario& scenario);
+
+// Rows of touching discs, one largest diameter apart, each starting at a
+// random offset, types drawn independently with packing.fractions and
+// run.seed. Dropped under gravity they fall into each other's pockets and form
+// a dense disordered bed with contacts inside and across rows (the default of
+// the paper scenarios, docs/paper-reconstruction.md).
+Discs rows_packing(const Scenario& scenario);
+
+// Discs read from packing.file (CSV with header x_m,y_m,r_m); each radius must
+// be one of packing.diameters_m / 2. Throws std::runtime_error naming the file
+// and line of a bad row.
+Discs file_packing(const Scenario& scenario);
+
+Discs initial_packing(const Scenario& scenario);
+
+}  // namespace soilbin
