@@ -1,0 +1,130 @@
+#include "cli/commands.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "packing/packing.hpp"
+#include "scenario/derived.hpp"
+#include "scenario/load_scenario.hpp"
+#include "simulation/run_simulation.hpp"
+
+namespace soilbin {
+
+namespace {
+
+struct Arguments {
+    std::string scenario;
+    std::vector<std::string> overrides;
+    std::string engine = "reference";
+    std::string out_dir;
+    int threads = 1;
+    bool quiet = false;
+};
+
+int command_run(const Arguments& a) {
+    const Scenario s = load_scenario(a.scenario, a.overrides);
+    RunOptions options;
+    options.engine = a.engine;
+    options.out_dir = a.out_dir.empty() ? std::filesystem::path("results") / s.name : std::filesystem::path(a.out_dir);
+    options.threads = a.threads;
+    options.show_progress = !a.quiet;
+    std::ostringstream resolved;
+    resolved << "# " << s.source_file.string() << " as run";
+    for (const std::string& o : a.overrides) resolved << ", --set " << o;
+    resolved << "\n" << resolved_scenario_table(a.scenario, a.overrides) << "\n";
+    options.resolved_scenario_toml = resolved.str();
+    const nlohmann::json summary = run_simulation(s, options);
+    std::printf("%s: %s engine, %zu elements, %lld steps, %.3f s simulated in %.2f s wall, %.3g particle-steps/s\n",
+                s.name.c_str(), a.engine.c_str(), summary["elements"].get<std::size_t>(),
+                summary["steps"].get<long long>(), summary["simulated_time_s"].get<double>(),
+                summary["wall_time_s"].get<double>(), summary["particle_steps_per_second"].get<double>());
+    const auto& broken = summary["bonds_broken"];
+    std::printf("bonds: %zu installed, %zu intact; broken tensile %zu, shear-compression %zu, shear-tension %zu\n",
+                summary["bonds_initial"].get<std::size_t>(), summary["bonds_intact"].get<std::size_t>(),
+                broken["tensile"].get<std::size_t>(), broken["shear_compression"].get<std::size_t>(),
+                broken["shear_tension"].get<std::size_t>());
+    std::printf("results: %s\n", options.out_dir.string().c_str());
+    return 0;
+}
+
+int command_info(const Arguments& a) {
+    const Scenario s = load_scenario(a.scenario, a.overrides);
+    const Dashpots eta = dashpots(s);
+    const TimeStepBounds dt = time_step_bounds(s);
+    const Discs discs = initial_packing(s);
+    std::printf("scenario          %s (%s)\n", s.name.c_str(), s.source_file.string().c_str());
+    std::printf("bin               %.3f m wide x %.3f m deep\n", s.bin.width_m, s.bin.depth_m);
+    std::printf("elements          %zu %s\n", discs.size(),
+                s.packing.kind == PackingKind::file ? "from the packing file"
+                                                    : "before settling (settling trims the bed above y = 0)");
+    for (std::size_t t = 0; t < s.packing.diameters_m.size(); ++t) {
+        const double r = 0.5 * s.packing.diameters_m[t], m = s.packing.masses_kg[t];
+        std::printf("element type %zu    d = %.4f m, m = %.4f kg, I = m r^2/2 = %.3e kg m^2%s\n", t, 2 * r, m,
+                    0.5 * m * r * r,
+                    s.packing.kind == PackingKind::file
+                        ? ""
+                        : (", fraction " + std::to_string(s.packing.fractions[t])).c_str());
+    }
+    std::printf("springs           k_np = %.4g, k_t = %.4g, k_sp = %.4g N/m\n", s.contact.kn_N_per_m,
+                s.contact.kt_N_per_m, s.contact.ks_N_per_m);
+    std::printf("dashpots          eta_n = %.4g, eta_t = %.4g, eta_s = %.4g N s/m (sqrt(2 m_2 k) unless set)\n",
+                eta.eta_n_Ns_per_m, eta.eta_t_Ns_per_m, eta.eta_s_Ns_per_m);
+    std::printf("cohesion force    C = %.4g N; friction phi = %.2f deg; d_c = %.4g (tensile limit %.3g m for two "
+                "%.4f m discs)\n",
+                s.contact.cohesion_N, s.contact.friction_deg, s.contact.dc,
+                s.contact.dc * s.packing.diameters_m.back(), 0.5 * s.packing.diameters_m.back());
+    std::printf("damping scheme    %s\n",
+                s.contact.damping == DampingScheme::implicit_per_disc ? "implicit per disc" : "explicit (paper)");
+    std::printf("time step         dt = %.3g s; eq. 11 bound %.3g s; spring bound %.3g s; explicit-dashpot bound "
+                "%.3g s%s\n",
+                s.run.dt_s, dt.eq11_s, dt.spring_s, dt.explicit_damping_s,
+                s.contact.damping == DampingScheme::implicit_per_disc ? " (lifted by the implicit scheme)" : "");
+    std::printf("governing bound   %.3g s (%s)\n", dt.governing_s, dt.governing_name);
+    std::printf("steps             %lld for %.3f s (settling not included)\n",
+                static_cast<long long>(std::llround(s.run.duration_s / s.run.dt_s)), s.run.duration_s);
+    for (const ToolSettings& tool : s.tools)
+        std::printf("tool              %s: %zu convex pieces, friction %.1f deg\n", tool.name.c_str(),
+                    tool.pieces.size(), tool.friction_deg);
+    return 0;
+}
+
+}  // namespace
+
+int soilbin_main(int argc, char** argv) {
+    CLI::App app{"soilbin: 2D bonded-disc DEM of a vibrating subsoiler cracking cohesive soil"};
+    app.require_subcommand(1);
+    Arguments a;
+    CLI::App* run = app.add_subcommand("run", "run a scenario and write its results");
+    run->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
+    run->add_option("--engine", a.engine, "reference (box2d: not built yet)");
+    run->add_option("--out", a.out_dir, "results folder (default results/<scenario name>)");
+    run->add_option("--set", a.overrides, "override a key: --set run.duration_s=0.1");
+    run->add_option("--threads", a.threads, "worker threads")->check(CLI::PositiveNumber);
+    run->add_flag("--quiet", a.quiet, "no progress on stderr");
+    CLI::App* info = app.add_subcommand("info", "validate a scenario and print its derived quantities");
+    info->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
+    info->add_option("--set", a.overrides, "override a key: --set run.dt_s=2e-5");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 2;
+    }
+    try {
+        return run->parsed() ? command_run(a) : command_info(a);
+    } catch (const ScenarioError& e) {
+        std::cerr << "soilbin: invalid scenario:\n" << e.what() << "\n";
+        return 2;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "soilbin: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "soilbin: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+}  // namespace soilbin

@@ -1,0 +1,44 @@
+#pragma once
+// Verlet list of disc pairs for the reference kernel: every pair closer than
+// r_i + r_j + skin, found through a cell grid (O(N)), rebuilt once some disc
+// has moved more than half the skin since the last build. Each entry carries
+// the pair's history (tangential spring, bond index) across rebuilds.
+#include <cstdint>
+#include <vector>
+
+#include "state/world.hpp"
+
+namespace soilbin::reference {
+
+struct PairEntry {
+    std::int32_t i = 0, j = 0;   // i < j
+    std::int32_t bond = -1;      // index in the BondTable, -1 if never bonded
+    double es_N = 0.0;           // tangential spring e_s (eq. 4 history)
+};
+
+class NeighbourList {
+public:
+    explicit NeighbourList(double skin_m) : skin_m_(skin_m) {}
+
+    // Forgets every pair and its history (after discs were added or removed).
+    void reset() { pairs_.clear(); x_at_build_.clear(); }
+    // Rebuilds if needed (or always when forced); returns true if it rebuilt.
+    bool update(const Discs& discs, bool force = false);
+
+    std::vector<PairEntry>& pairs() { return pairs_; }
+    const std::vector<PairEntry>& pairs() const { return pairs_; }
+    double skin_m() const { return skin_m_; }
+    std::int64_t builds() const { return builds_; }
+
+private:
+    void rebuild(const Discs& discs);
+    bool moved_too_far(const Discs& discs) const;
+
+    double skin_m_;
+    std::vector<PairEntry> pairs_, scratch_;
+    std::vector<double> x_at_build_, y_at_build_;
+    std::vector<std::int32_t> cell_start_, cell_discs_, candidates_;
+    std::int64_t builds_ = 0;
+};
+
+}  // namespace soilbin::reference

@@ -1,0 +1,20 @@
+#pragma once
+// summary.json: what a run did, in numbers a script can rely on (docs/outputs.md).
+#include <nlohmann/json.hpp>
+
+#include "engines/engine.hpp"
+#include "observers/timeseries_csv.hpp"
+#include "simulation/prepare_packing.hpp"
+
+namespace soilbin {
+
+struct RunTiming {
+    double wall_time_s = 0;          // the run itself, settling excluded
+    double settle_wall_time_s = 0;
+    int threads = 1;
+};
+
+nlohmann::json summary_json(const Scenario& scenario, const Engine& engine, const PackingReport& packing,
+                            const TimeseriesRecorder& timeseries, const RunTiming& timing);
+
+}  // namespace soilbin

@@ -1,0 +1,37 @@
+#include "observers/timeseries_csv.hpp"
+
+#include <algorithm>
+
+namespace soilbin {
+
+TimeseriesRecorder::TimeseriesRecorder(const World& world) {
+    text_.field(std::string("time_s")).field(std::string("bonds_intact")).field(std::string("broken_tensile"));
+    text_.field(std::string("broken_shear_compression")).field(std::string("broken_shear_tension"));
+    text_.field(std::string("touching_pairs")).field(std::string("tool_contacts")).field(std::string("kinetic_energy_J"));
+    for (const Tool& tool : world.tools) {
+        const std::string& n = tool.settings.name;
+        text_.field(n + "_fx_N").field(n + "_fy_N").field(n + "_moment_Nm").field(n + "_offset_y_m");
+    }
+    text_.end_row();
+}
+
+void TimeseriesRecorder::sample(const World& w) {
+    using bonds::FailureMode;
+    const double ke = kinetic_energy_J(w.discs);
+    peak_ke_J_ = std::max(peak_ke_J_, ke);
+    last_ke_J_ = ke;
+    text_.field(w.time_s)
+        .field(static_cast<unsigned long long>(w.bonds.intact_count()))
+        .field(static_cast<unsigned long long>(w.bonds.broken_count(FailureMode::tensile)))
+        .field(static_cast<unsigned long long>(w.bonds.broken_count(FailureMode::shear_compression)))
+        .field(static_cast<unsigned long long>(w.bonds.broken_count(FailureMode::shear_tension)))
+        .field(static_cast<unsigned long long>(w.touching_pairs))
+        .field(static_cast<unsigned long long>(w.tool_contacts))
+        .field(ke);
+    for (const Tool& tool : w.tools)
+        text_.field(tool.force_N.x).field(tool.force_N.y).field(tool.moment_Nm).field(tool.offset_m.y);
+    text_.end_row();
+    ++rows_;
+}
+
+}  // namespace soilbin

@@ -1,0 +1,119 @@
+#include "simulation/prepare_packing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engines/reference/reference_engine.hpp"
+#include "packing/packing.hpp"
+
+namespace soilbin {
+
+namespace {
+
+using reference::ReferenceEngine;
+
+// Lattice overlaps (two large discs on a lattice finer than their diameter)
+// are pushed apart without gravity and with heavy damping before the bed is
+// allowed to fall, so that no disc is shot out by a spring loaded at rest.
+// Relaxed means no overlap above 10 um: a 9 N spring, about what the weight
+// of the bed puts on a contact near the floor (0.4 m of discs: ~15 N).
+constexpr double kRelaxedOverlap_m = 1e-5;
+
+void relax_overlaps(ReferenceEngine& engine, const Scenario& s, PackingReport& report, Progress& progress) {
+    engine.set_gravity_m_per_s2(0.0);
+    engine.set_global_damping_per_s(0.5 / s.run.dt_s);
+    const int max_steps = 20000, check_every = 20;
+    for (int k = 0; k < max_steps && (k % check_every != 0 || engine.max_overlap_m() > kRelaxedOverlap_m); ++k) {
+        engine.step();
+        ++report.relax_steps;
+        progress.update("relax", k * s.run.dt_s, max_steps * s.run.dt_s, k, engine.world());
+    }
+    engine.set_gravity_m_per_s2(s.run.gravity_m_per_s2);
+}
+
+// Steps with damping to ground until the mean kinetic energy falls below the
+// threshold (checked after a quarter of the allowed time, so that a bed at
+// rest before it starts falling is not mistaken for a settled one).
+void settle(ReferenceEngine& engine, const Scenario& s, double max_time_s, PackingReport& report,
+            Progress& progress) {
+    const PackingSettings& p = s.packing;
+    engine.set_global_damping_per_s(p.settle_damping_per_s);
+    const auto max_steps = static_cast<std::int64_t>(std::ceil(max_time_s / s.run.dt_s));
+    const std::int64_t min_steps = max_steps / 4;
+    const double n = static_cast<double>(std::max<std::size_t>(1, engine.world().discs.size()));
+    for (std::int64_t k = 0; k < max_steps; ++k) {
+        engine.step();
+        ++report.settle_steps;
+        report.settle_time_s += s.run.dt_s;
+        progress.update("settle", (k + 1) * s.run.dt_s, max_time_s, report.settle_steps, engine.world());
+        if (k >= min_steps && k % 100 == 0 && kinetic_energy_J(engine.world().discs) / n < p.settle_ke_per_disc_J)
+            break;
+    }
+}
+
+// Keeps the discs that lie wholly below y = 0, the initial soil surface.
+std::size_t trim_to_surface(Discs& discs) {
+    std::vector<bool> keep(discs.size());
+    std::size_t removed = 0;
+    for (std::size_t k = 0; k < discs.size(); ++k) {
+        keep[k] = discs.y_m[k] + discs.r_m[k] <= 0.0;
+        removed += keep[k] ? 0 : 1;
+    }
+    discs.keep_only(keep);
+    return removed;
+}
+
+void come_to_rest(Discs& d) {
+    std::fill(d.vx_m_per_s.begin(), d.vx_m_per_s.end(), 0.0);
+    std::fill(d.vy_m_per_s.begin(), d.vy_m_per_s.end(), 0.0);
+    std::fill(d.w_rad_per_s.begin(), d.w_rad_per_s.end(), 0.0);
+}
+
+}  // namespace
+
+PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
+    PreparedPacking prepared;
+    PackingReport& report = prepared.report;
+    World world;
+    world.discs = initial_packing(s);
+    world.tools = tools_at_start(s);
+    report.initial_discs = world.discs.size();
+
+    auto engine = std::make_unique<ReferenceEngine>(s, std::move(world));
+    engine->set_tools_frozen(true);
+    report.initial_max_overlap_m = engine->max_overlap_m();
+    if (s.packing.kind != PackingKind::file) {
+        relax_overlaps(*engine, s, report, progress);
+        // Deposit with the settling friction (dense), then settle to rest with
+        // the scenario's own friction, which also stops the bed sloshing.
+        engine->set_uniform_friction_deg(s.packing.settle_friction_deg);
+        settle(*engine, s, s.packing.settle_s, report, progress);
+        world = engine->take_world();
+        report.trimmed_discs = trim_to_surface(world.discs);
+        engine = std::make_unique<ReferenceEngine>(s, std::move(world));
+        engine->set_tools_frozen(true);
+        settle(*engine, s, 0.5 * s.packing.settle_s, report, progress);
+    } else if (s.packing.settle_s > 0.0) {
+        settle(*engine, s, s.packing.settle_s, report, progress);
+    }
+    const Discs& settled = engine->world().discs;
+    report.ke_per_disc_at_bonding_J =
+        kinetic_energy_J(settled) / static_cast<double>(std::max<std::size_t>(1, settled.size()));
+    report.bonds_installed = engine->install_bonds();
+
+    prepared.world = engine->take_world();
+    World& w = prepared.world;
+    come_to_rest(w.discs);
+    w.tools = tools_at_start(s);
+    w.time_s = 0.0;
+    w.step = 0;
+    report.surface_top_m = -s.bin.depth_m;
+    for (std::size_t k = 0; k < w.discs.size(); ++k)
+        report.surface_top_m = std::max(report.surface_top_m, w.discs.y_m[k] + w.discs.r_m[k]);
+    progress.message("packing: " + std::to_string(w.discs.size()) + " discs, " +
+                     std::to_string(report.bonds_installed) + " bonds installed after " +
+                     std::to_string(report.settle_time_s) + " s of settling");
+    return prepared;
+}
+
+}  // namespace soilbin

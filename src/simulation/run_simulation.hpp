@@ -1,0 +1,26 @@
+#pragma once
+// One run from a validated scenario to a results folder:
+// scenario -> prepared packing -> engine stepping the World -> observers -> files.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "scenario/scenario.hpp"
+
+namespace soilbin {
+
+struct RunOptions {
+    std::string engine = "reference";
+    std::filesystem::path out_dir;      // created if missing; files inside are replaced whole
+    int threads = 1;
+    bool show_progress = true;
+    std::string resolved_scenario_toml; // saved as scenario.toml beside the results (may be empty)
+};
+
+// Runs the scenario and writes summary.json, timeseries.csv,
+// particles_initial.csv, particles_final.csv and bonds_final.csv to out_dir.
+// Returns the summary.
+nlohmann::json run_simulation(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace soilbin
