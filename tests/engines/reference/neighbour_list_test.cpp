@@ -1,0 +1,64 @@
+// The Verlet list must hold every pair within the cutoff (checked against all
+// pairs) and carry each pair's history across rebuilds.
+#include <catch2/catch.hpp>
+
+#include <set>
+#include <utility>
+
+#include "engines/reference/neighbour_list.hpp"
+
+using namespace soilbin;
+using namespace soilbin::reference;
+
+namespace {
+Discs random_discs(int n, std::uint64_t seed) {
+    Discs d;
+    std::uint64_t state = seed;
+    auto uniform = [&state] {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        return static_cast<double>(state >> 11) * 0x1.0p-53;
+    };
+    for (int k = 0; k < n; ++k) d.add({0.3 * uniform(), 0.2 * uniform()}, uniform() < 0.5 ? 0.004 : 0.0035, 0.02, 0);
+    return d;
+}
+
+std::set<std::pair<int, int>> brute_force(const Discs& d, double skin) {
+    std::set<std::pair<int, int>> pairs;
+    for (std::size_t i = 0; i < d.size(); ++i)
+        for (std::size_t j = i + 1; j < d.size(); ++j) {
+            const double cutoff = d.r_m[i] + d.r_m[j] + skin;
+            if (length(d.position(j) - d.position(i)) < cutoff) pairs.insert({int(i), int(j)});
+        }
+    return pairs;
+}
+}  // namespace
+
+TEST_CASE("the neighbour list equals the all-pairs search", "[neighbours]") {
+    Discs d = random_discs(1500, 7);
+    NeighbourList list(0.001);
+    list.update(d, true);
+    std::set<std::pair<int, int>> listed;
+    for (const PairEntry& p : list.pairs()) listed.insert({p.i, p.j});
+    CHECK(listed == brute_force(d, 0.001));
+    CHECK(listed.size() == list.pairs().size());  // no duplicates
+}
+
+TEST_CASE("pairs keep their history across a rebuild; new pairs start clean", "[neighbours]") {
+    Discs d = random_discs(800, 11);
+    NeighbourList list(0.001);
+    list.update(d, true);
+    for (PairEntry& p : list.pairs()) {
+        p.es_N = p.i + 0.001 * p.j;
+        p.bond = p.i;
+    }
+    const std::size_t before = list.pairs().size();
+    CHECK_FALSE(list.update(d));  // nothing moved: no rebuild
+    d.x_m[0] += 0.0006;           // past half the skin
+    CHECK(list.update(d));
+    REQUIRE(list.pairs().size() > before / 2);
+    for (const PairEntry& p : list.pairs()) {
+        if (p.i == 0) continue;  // disc 0 moved and may have new partners
+        CHECK(p.es_N == p.i + 0.001 * p.j);
+        CHECK(p.bond == p.i);
+    }
+}
