@@ -56,7 +56,8 @@ add_library(soilbin_core STATIC
   src/cli/commands.cpp
 )
 # libfccp's header trips a GCC 12 warning about its own strncpy.
-set_source_files_properties(src/packing/file_packing.cpp PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
+set_source_files_properties(src/packing/file_packing.cpp tests/simulation/paper_scenarios_test.cpp
+                            PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
 target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(soilbin_core PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
                       CLI11::CLI11 OpenMP::OpenMP_CXX)

@@ -2,6 +2,7 @@
 // Distance from a point (a disc centre) to a convex polygon (one piece of a tool).
 #include <span>
 
+#include "geometry/box.hpp"
 #include "geometry/vec2.hpp"
 #include "scenario/scenario.hpp"
 
@@ -15,9 +16,6 @@ struct SurfaceContact {
 // `offset_m` translates the piece from its nominal position.
 SurfaceContact closest_surface(std::span<const Vec2> vertices_ccw, Vec2 offset_m, Vec2 point_m);
 
-struct Box {
-    Vec2 lo{}, hi{};
-};
 Box bounding_box(std::span<const Vec2> vertices);
 double polygon_area_m2(std::span<const Vec2> vertices_ccw);  // > 0 for counter-clockwise
 bool is_convex_ccw(std::span<const Vec2> vertices);

@@ -12,7 +12,11 @@ std::array<SurfaceContact, kWallCount> wall_surfaces(const BinSettings& bin, Vec
 
 std::optional<SurfaceContact> tool_surface(const Tool& tool, Vec2 centre_m, double radius_m) {
     std::optional<SurfaceContact> best;
-    for (const ConvexPiece& piece : tool.settings.pieces) {
+    const bool boxed = tool.piece_boxes_m.size() == tool.settings.pieces.size();
+    const Vec2 nominal_centre = centre_m - tool.offset_m;
+    for (std::size_t k = 0; k < tool.settings.pieces.size(); ++k) {
+        if (boxed && !tool.piece_boxes_m[k].near(nominal_centre, radius_m)) continue;
+        const ConvexPiece& piece = tool.settings.pieces[k];
         const SurfaceContact s = closest_surface(piece.vertices_m, tool.offset_m, centre_m);
         if (s.gap_m < radius_m && (!best || s.gap_m < best->gap_m)) best = s;
     }

@@ -1,5 +1,6 @@
 #include "state/world.hpp"
 
+#include "geometry/convex_polygon.hpp"
 #include "motion/motion.hpp"
 
 namespace soilbin {
@@ -62,6 +63,7 @@ std::vector<Tool> tools_at_start(const Scenario& scenario) {
     for (const ToolSettings& s : scenario.tools) {
         Tool tool;
         tool.settings = s;
+        for (const ConvexPiece& piece : s.pieces) tool.piece_boxes_m.push_back(bounding_box(piece.vertices_m));
         tool.offset_m = motion_offset_m(s.motion, 0.0);
         tools.push_back(tool);
     }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bonds/bond_table.hpp"
+#include "geometry/box.hpp"
 #include "geometry/vec2.hpp"
 #include "scenario/scenario.hpp"
 
@@ -33,6 +34,7 @@ struct Discs {
 
 struct Tool {
     ToolSettings settings;       // shape and motion (a copy: a World owns all it needs)
+    std::vector<Box> piece_boxes_m;  // bounding box of each piece at the nominal position
     Vec2 offset_m{};             // current displacement from the nominal position
     Vec2 velocity_m_per_s{};     // velocity on the current step (motion.hpp)
     // What the soil exerts on the tool during the last step, and its history.

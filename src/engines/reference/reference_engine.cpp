@@ -174,9 +174,7 @@ void ReferenceEngine::add_tool_loads() {
         std::vector<double>& history = tool_es_[t];
         for (std::size_t k = 0; k < d.size(); ++k) {
             const Vec2 c = d.position(k);
-            const bool near = c.x > box.lo.x - r_max && c.x < box.hi.x + r_max && c.y > box.lo.y - r_max &&
-                              c.y < box.hi.y + r_max;
-            const std::optional<SurfaceContact> s = near ? tool_surface(tool, c, d.r_m[k]) : std::nullopt;
+            const std::optional<SurfaceContact> s = box.near(c, r_max) ? tool_surface(tool, c, d.r_m[k]) : std::nullopt;
             if (!s) {
                 history[k] = 0.0;
                 continue;
