@@ -5,6 +5,7 @@
 #include <libfccp/csv.h>
 
 #include "packing/packing.hpp"
+#include "scenario/load_scenario.hpp"
 
 namespace soilbin {
 
@@ -22,14 +23,14 @@ Discs file_packing(const Scenario& s) {
             for (std::size_t t = 0; t < s.packing.diameters_m.size(); ++t)
                 if (std::fabs(2.0 * r - s.packing.diameters_m[t]) < 2e-9) type = static_cast<int>(t);
             if (type < 0)
-                throw std::runtime_error(path + ":" + std::to_string(in.get_file_line()) + ": r_m = " +
-                                         std::to_string(r) + " m is not half of any packing.diameters_m");
+                throw ScenarioError({path + ":" + std::to_string(in.get_file_line()) + ": r_m = " + std::to_string(r) +
+                                     " m is not half of any packing.diameters_m"});
             discs.add({x, y}, r, s.packing.masses_kg[type], static_cast<std::uint8_t>(type));
         }
     } catch (const io::error::base& e) {
-        throw std::runtime_error(std::string("packing file: ") + e.what());
+        throw ScenarioError({std::string("packing file: ") + e.what()});
     }
-    if (discs.size() == 0) throw std::runtime_error(path + ": packing file holds no discs");
+    if (discs.size() == 0) throw ScenarioError({path + ": packing file holds no discs"});
     return discs;
 }
 

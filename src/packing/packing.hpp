@@ -20,8 +20,8 @@ Discs lattice_packing(const Scenario& scenario);
 Discs rows_packing(const Scenario& scenario);
 
 // Discs read from packing.file (CSV with header x_m,y_m,r_m); each radius must
-// be one of packing.diameters_m / 2. Throws std::runtime_error naming the file
-// and line of a bad row.
+// be one of packing.diameters_m / 2. Throws ScenarioError naming the file and
+// line of a bad row.
 Discs file_packing(const Scenario& scenario);
 
 Discs initial_packing(const Scenario& scenario);

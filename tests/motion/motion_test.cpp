@@ -6,13 +6,21 @@
 
 using namespace soilbin;
 
-TEST_CASE("the sine motion starts and ends at its lowest point (section 2.2)", "[motion]") {
+namespace {
+// Section 2.2: 5 mm at 13 Hz for 1.0 s.
+MotionSettings paper_vibration(double start_s) {
     MotionSettings m;
     m.kind = MotionKind::sine;
     m.amplitude_m = 0.005;
     m.frequency_Hz = 13.0;
-    m.start_s = 0.2;
+    m.start_s = start_s;
     m.duration_s = 1.0;
+    return m;
+}
+}  // namespace
+
+TEST_CASE("the sine motion starts and ends at its lowest point (section 2.2)", "[motion]") {
+    const MotionSettings m = paper_vibration(0.2);
     CHECK(motion_offset_m(m, 0.0).y == Approx(-0.005));
     CHECK(motion_offset_m(m, 0.2).y == Approx(-0.005));
     CHECK(motion_offset_m(m, 0.2 + 0.5 / 13.0).y == Approx(0.005));  // top of the first cycle
@@ -22,11 +30,7 @@ TEST_CASE("the sine motion starts and ends at its lowest point (section 2.2)", "
 }
 
 TEST_CASE("the step velocity is the displacement into the current pose over dt", "[motion]") {
-    MotionSettings m;
-    m.kind = MotionKind::sine;
-    m.amplitude_m = 0.005;
-    m.frequency_Hz = 13.0;
-    m.duration_s = 1.0;
+    const MotionSettings m = paper_vibration(0.0);
     const double dt = 4e-5, t = 0.3;
     const Vec2 v = motion_velocity_m_per_s(m, t, dt);
     CHECK(v.y * dt == Approx(motion_offset_m(m, t).y - motion_offset_m(m, t - dt).y));
