@@ -46,6 +46,7 @@ add_library(soilbin_core STATIC
   src/geometry/rigid_surfaces.cpp
   src/engines/reference/reference_engine.cpp
   src/engines/make_engine.cpp
+  src/engines/common/disc_loads.cpp
   src/simulation/prepare_packing.cpp
   src/simulation/run_simulation.cpp
   src/observers/atomic_file.cpp

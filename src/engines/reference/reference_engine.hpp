@@ -6,8 +6,7 @@
 #include <vector>
 
 #include "bonds/contact_law.hpp"
-#include "bonds/implicit_damping.hpp"
-#include "bonds/pair_kinematics.hpp"
+#include "engines/common/disc_loads.hpp"
 #include "engines/engine.hpp"
 #include "engines/reference/neighbour_list.hpp"
 
@@ -42,16 +41,11 @@ public:
     World take_world() { return std::move(world_); }
 
 private:
-    void clear_loads();
-    void add_body_loads();
     void add_pair_loads();
     void add_wall_loads();
     void add_tool_loads();
     void integrate();
-    void advance_tools();
     void link_bonds_to_pairs();
-    void apply(std::size_t k, const bonds::ContactFrame& frame, const bonds::PairForce& f,
-               const bonds::PairLoad& load, bool as_first);
 
     const Scenario& scenario_;
     World world_;
@@ -63,9 +57,7 @@ private:
     bool implicit_damping_;
     bool tools_frozen_ = false;
     NeighbourList list_;
-    // Per-disc dashpot matrices of the current step (the forces go straight
-    // into world_.discs.fx_N, fy_N, torque_Nm).
-    std::vector<bonds::DampingMatrix> damping_;
+    DiscLoads loads_;
     // Tangential spring history of disc-wall and disc-tool contacts, [surface][disc].
     std::vector<std::vector<double>> wall_es_, tool_es_;
 };
