@@ -16,6 +16,7 @@ endif()
 option(SOILBIN_TESTS "Build the Catch2 test suite" ON)
 option(SOILBIN_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
+find_package(box2d 2.4 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -46,6 +47,7 @@ add_library(soilbin_core STATIC
   src/geometry/rigid_surfaces.cpp
   src/engines/reference/reference_engine.cpp
   src/engines/make_engine.cpp
+  src/engines/box2d/box2d_engine.cpp
   src/engines/common/disc_loads.cpp
   src/simulation/prepare_packing.cpp
   src/simulation/run_simulation.cpp
@@ -60,7 +62,7 @@ add_library(soilbin_core STATIC
 set_source_files_properties(src/packing/file_packing.cpp tests/simulation/paper_scenarios_test.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
 target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(soilbin_core PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+target_link_libraries(soilbin_core PUBLIC box2d::box2d tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
                       CLI11::CLI11 OpenMP::OpenMP_CXX)
 
 add_executable(soilbin src/cli/main.cpp)

@@ -175,6 +175,14 @@ ContactSettings read_contact(TomlReader& r) {
     return c;
 }
 
+Box2dSettings read_box2d(TomlReader& r) {
+    Box2dSettings b;
+    r.table("box2d", "settings of the Box2D hybrid engine", P::optional);
+    b.units_per_m = optional_or(r, "box2d.units_per_m", "Box2D length units per metre, > 0 (1000: millimetres)",
+                                kPositive, b.units_per_m);
+    return b;
+}
+
 BinSettings read_bin(TomlReader& r, double contact_friction_deg) {
     BinSettings bin;
     r.table("bin", "the soil bin's size", P::required);
@@ -541,6 +549,7 @@ Scenario read_scenario(const toml::table& table, const fs::path& file, std::set<
     s.bin = read_bin(r, s.contact.friction_deg);
     s.packing = read_packing(r, s.bin.depth_m, file);
     const std::vector<ReadTool> tools = read_tools(r, s.contact.friction_deg);
+    s.box2d = read_box2d(r);
 
     check_time_step(r, s);
     const bool bin_ok = s.bin.width_m > 0.0 && s.bin.depth_m > 0.0;

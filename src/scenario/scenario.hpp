@@ -87,6 +87,11 @@ struct ToolSettings {
     double friction_deg = 0.0;         // disc-tool friction; tools carry no cohesion
 };
 
+// Settings of the Box2D hybrid engine only (docs/box2d-engine.md).
+struct Box2dSettings {
+    double units_per_m = 1000.0;  // Box2D length units per metre (1000: millimetres)
+};
+
 struct Scenario {
     std::string name;                  // results go to results/<name>/ by default
     std::string description;
@@ -96,6 +101,7 @@ struct Scenario {
     PackingSettings packing;
     ContactSettings contact;
     std::vector<ToolSettings> tools;
+    Box2dSettings box2d;
 };
 
 }  // namespace soilbin
