@@ -82,7 +82,7 @@ if(SOILBIN_TESTS)
     tests/motion/motion_test.cpp
     tests/packing/packing_test.cpp
     tests/engines/reference/neighbour_list_test.cpp
-    tests/engines/reference/micro_cases_test.cpp
+    tests/engines/micro_cases_test.cpp
     tests/engines/reference/rest_stability_test.cpp
     tests/simulation/paper_scenarios_test.cpp
     tests/cli/cli_test.cpp

@@ -100,7 +100,7 @@ int soilbin_main(int argc, char** argv) {
     Arguments a;
     CLI::App* run = app.add_subcommand("run", "run a scenario and write its results");
     run->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
-    run->add_option("--engine", a.engine, "reference (box2d: not built yet)");
+    run->add_option("--engine", a.engine, "reference (double-precision DEM kernel) or box2d (the Box2D hybrid)");
     run->add_option("--out", a.out_dir, "results folder (default results/<scenario name>)");
     run->add_option("--set", a.overrides, "override a key: --set run.duration_s=0.1");
     run->add_option("--threads", a.threads, "worker threads")->check(CLI::PositiveNumber);

@@ -37,10 +37,18 @@ TEST_CASE("a scenario that fails validation is refused and nothing is written", 
     CHECK_FALSE(fs::exists(out));
 }
 
-TEST_CASE("the box2d engine says it is not built yet", "[cli]") {
-    const auto r = run_soilbin("run " + small_bin + " --engine box2d --out " + (scratch / "box2d").string());
-    CHECK(r.exit_code == 2);
-    CHECK_THAT(r.output, Catch::Contains("not built yet"));
+TEST_CASE("the box2d engine runs the same scenario and reports what is its own", "[cli]") {
+    const fs::path out = scratch / "box2d";
+    const auto r = run_soilbin("run " + small_bin + " --quiet --engine box2d --set run.duration_s=0.01 --out " +
+                               out.string());
+    REQUIRE(r.exit_code == 0);
+    const auto summary = nlohmann::json::parse(read_text((out / "summary.json").string()));
+    CHECK(summary["engine"] == "box2d");
+    CHECK(summary["engine_details"]["units_per_m"] == 1000.0);
+    CHECK(summary["engine_details"]["box2d_contacts_last_step"].get<int>() > summary["elements"].get<int>());
+    const auto unknown = run_soilbin("run " + small_bin + " --engine chipmunk --out " + (scratch / "x").string());
+    CHECK(unknown.exit_code == 2);
+    CHECK_THAT(unknown.output, Catch::Contains("unknown engine"));
 }
 
 TEST_CASE("a run writes whole results, and the same seed gives the same bonds byte for byte", "[cli][slow]") {
