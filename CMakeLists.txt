@@ -56,6 +56,8 @@ add_library(soilbin_core STATIC
   src/observers/timeseries_csv.cpp
   src/observers/final_state_csv.cpp
   src/observers/progress.cpp
+  src/compare/metrics.cpp
+  src/compare/compare_engines.cpp
   src/cli/commands.cpp
 )
 # libfccp's header trips a GCC 12 warning about its own strncpy.
@@ -86,6 +88,7 @@ if(SOILBIN_TESTS)
     tests/engines/reference/rest_stability_test.cpp
     tests/simulation/paper_scenarios_test.cpp
     tests/cli/cli_test.cpp
+    tests/compare/compare_engines_test.cpp
   )
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)

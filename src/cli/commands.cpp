@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "compare/compare_engines.hpp"
 #include "packing/packing.hpp"
 #include "scenario/derived.hpp"
 #include "scenario/load_scenario.hpp"
@@ -19,6 +20,7 @@ namespace {
 struct Arguments {
     std::string scenario;
     std::vector<std::string> overrides;
+    std::vector<std::string> box2d_overrides;  // compare: applied to the box2d run only
     std::string engine = "reference";
     std::string out_dir;
     int threads = 1;
@@ -49,6 +51,26 @@ int command_run(const Arguments& a) {
                 broken["shear_tension"].get<std::size_t>());
     std::printf("results: %s\n", options.out_dir.string().c_str());
     return 0;
+}
+
+int command_compare(const Arguments& a) {
+    const Scenario reference = load_scenario(a.scenario, a.overrides);
+    std::vector<std::string> box2d_overrides = a.overrides;
+    box2d_overrides.insert(box2d_overrides.end(), a.box2d_overrides.begin(), a.box2d_overrides.end());
+    const Scenario box2d = load_scenario(a.scenario, box2d_overrides);
+    CompareOptions options;
+    options.out_dir = a.out_dir.empty() ? std::filesystem::path("results") / (reference.name + "-compare")
+                                        : std::filesystem::path(a.out_dir);
+    options.threads = a.threads;
+    options.show_progress = !a.quiet;
+    const CompareResult result = compare_engines(reference, box2d, options);
+    for (const auto& m : result.report["metrics"])
+        std::printf("%-40s reference %-12.6g box2d %-12.6g tolerance %-10.3g %s\n",
+                    m["name"].get<std::string>().c_str(), m["reference"].get<double>(), m["box2d"].get<double>(),
+                    m["tolerance"].get<double>(), m["pass"].get<bool>() ? "pass" : "FAIL");
+    std::printf("%s: %s; report in %s\n", reference.name.c_str(), result.pass ? "PASS" : "FAIL",
+                (options.out_dir / "compare.md").string().c_str());
+    return result.pass ? 0 : 1;
 }
 
 int command_info(const Arguments& a) {
@@ -105,6 +127,13 @@ int soilbin_main(int argc, char** argv) {
     run->add_option("--set", a.overrides, "override a key: --set run.duration_s=0.1");
     run->add_option("--threads", a.threads, "worker threads")->check(CLI::PositiveNumber);
     run->add_flag("--quiet", a.quiet, "no progress on stderr");
+    CLI::App* compare = app.add_subcommand("compare", "run a scenario on both engines and compare (exit 1 if they differ)");
+    compare->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
+    compare->add_option("--out", a.out_dir, "results folder (default results/<scenario name>-compare)");
+    compare->add_option("--set", a.overrides, "override a key for both engines");
+    compare->add_option("--set-box2d", a.box2d_overrides, "override a key for the box2d run only");
+    compare->add_option("--threads", a.threads, "worker threads")->check(CLI::PositiveNumber);
+    compare->add_flag("--quiet", a.quiet, "no progress on stderr");
     CLI::App* info = app.add_subcommand("info", "validate a scenario and print its derived quantities");
     info->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
     info->add_option("--set", a.overrides, "override a key: --set run.dt_s=2e-5");
@@ -114,7 +143,9 @@ int soilbin_main(int argc, char** argv) {
         return app.exit(e) == 0 ? 0 : 2;
     }
     try {
-        return run->parsed() ? command_run(a) : command_info(a);
+        if (run->parsed()) return command_run(a);
+        if (compare->parsed()) return command_compare(a);
+        return command_info(a);
     } catch (const ScenarioError& e) {
         std::cerr << "soilbin: invalid scenario:\n" << e.what() << "\n";
         return 2;

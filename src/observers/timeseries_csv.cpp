@@ -20,6 +20,8 @@ void TimeseriesRecorder::sample(const World& w) {
     const double ke = kinetic_energy_J(w.discs);
     peak_ke_J_ = std::max(peak_ke_J_, ke);
     last_ke_J_ = ke;
+    times_s_.push_back(w.time_s);
+    ke_J_.push_back(ke);
     text_.field(w.time_s)
         .field(static_cast<unsigned long long>(w.bonds.intact_count()))
         .field(static_cast<unsigned long long>(w.bonds.broken_count(FailureMode::tensile)))

@@ -16,8 +16,11 @@ public:
     double peak_kinetic_energy_J() const { return peak_ke_J_; }
     double last_kinetic_energy_J() const { return last_ke_J_; }
     std::size_t rows() const { return rows_; }
+    const std::vector<double>& times_s() const { return times_s_; }
+    const std::vector<double>& kinetic_energies_J() const { return ke_J_; }
 
 private:
+    std::vector<double> times_s_, ke_J_;
     CsvText text_;
     std::size_t rows_ = 0;
     double peak_ke_J_ = 0.0, last_ke_J_ = 0.0;

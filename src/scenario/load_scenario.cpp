@@ -183,6 +183,33 @@ Box2dSettings read_box2d(TomlReader& r) {
     return b;
 }
 
+CompareTolerances read_compare(TomlReader& r) {
+    CompareTolerances c;
+    r.table("compare", "tolerances of soilbin compare", P::optional);
+    auto read = [&r](const char* key, const char* hint, double fallback) {
+        return optional_or(r, key, hint, kNonNegative, fallback);
+    };
+    c.bonds_broken_rel = read("compare.bonds_broken_rel", "relative tolerance of each failure mode's count, >= 0",
+                              c.bonds_broken_rel);
+    c.bonds_broken_abs = read("compare.bonds_broken_abs", "bonds, absolute tolerance of each mode's count, >= 0",
+                              c.bonds_broken_abs);
+    c.first_failure_s = read("compare.first_failure_s", "s, tolerance of the first failure's time, >= 0",
+                             c.first_failure_s);
+    c.peak_force_rel = read("compare.peak_force_rel", "relative tolerance of each tool's peak force, >= 0",
+                            c.peak_force_rel);
+    c.work_rel = read("compare.work_rel", "relative tolerance of each tool's work, >= 0", c.work_rel);
+    c.kinetic_energy_rel = read("compare.kinetic_energy_rel",
+                                "RMS difference of the kinetic energy histories over the reference's RMS, >= 0",
+                                c.kinetic_energy_rel);
+    c.positions_rms_m = read("compare.positions_rms_m", "m, RMS distance of the final positions, >= 0",
+                             c.positions_rms_m);
+    c.broken_map_overlap = read("compare.broken_map_overlap", "least overlap of the broken-bond maps, in [0, 1]",
+                                c.broken_map_overlap);
+    c.map_cell_m = optional_or(r, "compare.map_cell_m", "m, cell size of the broken-bond maps, > 0", kPositive,
+                               c.map_cell_m);
+    return c;
+}
+
 BinSettings read_bin(TomlReader& r, double contact_friction_deg) {
     BinSettings bin;
     r.table("bin", "the soil bin's size", P::required);
@@ -395,6 +422,14 @@ MotionSettings read_motion(TomlReader& r, const std::string& path) {
         m.frequency_Hz = required(r, k + "frequency_Hz", "Hz, > 0", kPositive);
         m.start_s = optional_or(r, k + "start_s", start_hint, kNonNegative, 0.0);
         m.duration_s = required(r, k + "duration_s", duration_hint, kPositive);
+        // The tool rests at -A outside [t0, t0 + T]: a fractional cycle would
+        // make it jump there in one step, with huge overlaps.
+        const double cycles = m.frequency_Hz * m.duration_s;
+        if (m.frequency_Hz > 0.0 && m.duration_s > 0.0 && std::fabs(cycles - std::round(cycles)) > 1e-4)
+            r.error_at(k + "duration_s", k + "duration_s = " + number_text(m.duration_s) + " s is " +
+                                             number_text(cycles) +
+                                             " cycles of frequency_Hz; a sine motion must last a whole number of "
+                                             "cycles so that it ends at its lowest point, -A, as it starts");
         ignore_keys(r, path, {"velocity_m_per_s"});
     } else if (kind == "linear") {
         m.kind = MotionKind::linear;
@@ -550,6 +585,7 @@ Scenario read_scenario(const toml::table& table, const fs::path& file, std::set<
     s.packing = read_packing(r, s.bin.depth_m, file);
     const std::vector<ReadTool> tools = read_tools(r, s.contact.friction_deg);
     s.box2d = read_box2d(r);
+    s.compare = read_compare(r);
 
     check_time_step(r, s);
     const bool bin_ok = s.bin.width_m > 0.0 && s.bin.depth_m > 0.0;

@@ -92,6 +92,20 @@ struct Box2dSettings {
     double units_per_m = 1000.0;  // Box2D length units per metre (1000: millimetres)
 };
 
+// How closely `soilbin compare` expects the two engines to agree
+// (docs/box2d-engine.md explains each default).
+struct CompareTolerances {
+    double bonds_broken_rel = 0.25;       // each mode's count: relative to the reference...
+    double bonds_broken_abs = 10.0;       // ...or this many bonds, whichever is larger
+    double first_failure_s = 0.002;       // s
+    double peak_force_rel = 0.05;         // each tool
+    double work_rel = 0.10;               // each tool
+    double kinetic_energy_rel = 0.15;     // RMS difference of the histories over the reference's RMS
+    double positions_rms_m = 0.003;       // RMS distance between the final positions of each disc
+    double broken_map_overlap = 0.60;     // least weighted overlap of the two maps of broken bonds
+    double map_cell_m = 0.04;             // cell size of those maps
+};
+
 struct Scenario {
     std::string name;                  // results go to results/<name>/ by default
     std::string description;
@@ -102,6 +116,7 @@ struct Scenario {
     ContactSettings contact;
     std::vector<ToolSettings> tools;
     Box2dSettings box2d;
+    CompareTolerances compare;
 };
 
 }  // namespace soilbin

@@ -29,25 +29,35 @@ nlohmann::json run_simulation(const Scenario& s, const RunOptions& options) {
 
     const auto settle_start = std::chrono::steady_clock::now();
     PreparedPacking prepared = prepare_packing(s, progress);
-    const std::string particles_initial = particles_csv(prepared.world.discs);
+    const double settle_wall_time_s = seconds_since(settle_start);
+    const PackingReport report = prepared.report;
+    EngineRun run = run_prepared(s, make_engine(options.engine, s, std::move(prepared.world)), report,
+                                 settle_wall_time_s, options, progress);
+    return run.summary;
+}
+
+EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const PackingReport& packing,
+                       double settle_wall_time_s, const RunOptions& options, Progress& progress) {
+    const std::string particles_initial = particles_csv(engine->world().discs);
     RunTiming timing;
     timing.threads = options.threads;
-    timing.settle_wall_time_s = seconds_since(settle_start);
+    timing.settle_wall_time_s = settle_wall_time_s;
 
-    std::unique_ptr<Engine> engine = make_engine(options.engine, s, std::move(prepared.world));
-    TimeseriesRecorder timeseries(engine->world());
+    EngineRun run{nlohmann::json{}, TimeseriesRecorder(engine->world()), nullptr};
+    TimeseriesRecorder& timeseries = run.timeseries;
     const auto steps = static_cast<std::int64_t>(std::llround(s.run.duration_s / s.run.dt_s));
     const auto sample_every = std::max<std::int64_t>(1, std::llround(s.run.output_every_s / s.run.dt_s));
+    const std::string phase = "run " + std::string(engine->name());
     const auto run_start = std::chrono::steady_clock::now();
     timeseries.sample(engine->world());
     for (std::int64_t k = 1; k <= steps; ++k) {
         engine->step();
         if (k % sample_every == 0 || k == steps) timeseries.sample(engine->world());
-        progress.update("run", engine->world().time_s, s.run.duration_s, k, engine->world());
+        progress.update(phase, engine->world().time_s, s.run.duration_s, k, engine->world());
     }
     timing.wall_time_s = seconds_since(run_start);
 
-    const nlohmann::json summary = summary_json(s, *engine, prepared.report, timeseries, timing);
+    run.summary = summary_json(s, *engine, packing, timeseries, timing);
     std::filesystem::create_directories(options.out_dir);
     const auto& out = options.out_dir;
     if (!options.resolved_scenario_toml.empty()) write_file_atomically(out / "scenario.toml", options.resolved_scenario_toml);
@@ -55,11 +65,12 @@ nlohmann::json run_simulation(const Scenario& s, const RunOptions& options) {
     write_file_atomically(out / "particles_final.csv", particles_csv(engine->world().discs));
     write_file_atomically(out / "bonds_final.csv", bonds_csv(engine->world().bonds));
     write_file_atomically(out / "timeseries.csv", timeseries.csv());
-    write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
-    progress.message("run: " + std::to_string(steps) + " steps in " + std::to_string(timing.wall_time_s) + " s, " +
-                     std::to_string(static_cast<long long>(summary["particle_steps_per_second"].get<double>())) +
+    write_file_atomically(out / "summary.json", run.summary.dump(2) + "\n");
+    progress.message(phase + ": " + std::to_string(steps) + " steps in " + std::to_string(timing.wall_time_s) +
+                     " s, " + std::to_string(static_cast<long long>(run.summary["particle_steps_per_second"].get<double>())) +
                      " particle-steps/s; results in " + out.string());
-    return summary;
+    run.engine = std::move(engine);
+    return run;
 }
 
 }  // namespace soilbin

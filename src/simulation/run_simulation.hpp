@@ -6,7 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engines/engine.hpp"
+#include "observers/progress.hpp"
+#include "observers/timeseries_csv.hpp"
 #include "scenario/scenario.hpp"
+#include "simulation/prepare_packing.hpp"
 
 namespace soilbin {
 
@@ -22,5 +26,18 @@ struct RunOptions {
 // particles_initial.csv, particles_final.csv and bonds_final.csv to out_dir.
 // Returns the summary.
 nlohmann::json run_simulation(const Scenario& scenario, const RunOptions& options);
+
+// A finished run on one engine: its summary, its timeseries and the engine
+// with the final World.
+struct EngineRun {
+    nlohmann::json summary;
+    TimeseriesRecorder timeseries;
+    std::unique_ptr<Engine> engine;
+};
+
+// Runs `engine` (holding a prepared bed) for run.duration_s and writes the
+// results to options.out_dir.
+EngineRun run_prepared(const Scenario& scenario, std::unique_ptr<Engine> engine, const PackingReport& packing,
+                       double settle_wall_time_s, const RunOptions& options, Progress& progress);
 
 }  // namespace soilbin

@@ -34,15 +34,18 @@ public:
 };
 
 Box2dEngine::Box2dEngine(const Scenario& scenario, World world)
+    : Box2dEngine(scenario, std::move(world),
+                  UnitScale::for_length(scenario.box2d.units_per_m, -0.5 * scenario.bin.depth_m)) {}
+
+Box2dEngine::Box2dEngine(const Scenario& scenario, World world, const UnitScale& scale)
     : scenario_(scenario),
       world_(std::move(world)),
+      scale_(scale),
       soil_(soil_law(scenario)),
       wall_(rigid_law(scenario, scenario.bin.wall_friction_deg)),
       dt_s_(scenario.run.dt_s),
       loads_(scenario.contact.damping == DampingScheme::implicit_per_disc),
       listener_(std::make_unique<Listener>()) {
-    scale_.units_per_m = scenario.box2d.units_per_m;
-    scale_.origin_y_m = -0.5 * scenario.bin.depth_m;
     for (const Tool& tool : world_.tools) tool_law_.push_back(rigid_law(scenario, tool.settings.friction_deg));
     for (Tool& tool : world_.tools)
         tool.velocity_m_per_s = motion_velocity_m_per_s(tool.settings.motion, world_.time_s, dt_s_);
@@ -75,7 +78,7 @@ void Box2dEngine::create_bodies() {
         def.type = b2_dynamicBody;
         def.position = scale_.position(d.position(k));
         def.angle = static_cast<float>(d.angle_rad[k]);
-        def.linearVelocity = scale_.velocity(d.velocity(k));
+        def.linearVelocity = scale_.offset(d.velocity(k));
         def.angularVelocity = static_cast<float>(d.w_rad_per_s[k]);
         def.allowSleep = false;
         def.bullet = false;
@@ -99,7 +102,7 @@ void Box2dEngine::create_bodies() {
         const Tool& tool = world_.tools[t];
         b2BodyDef def;
         def.type = b2_kinematicBody;
-        def.position = scale_.velocity(tool.offset_m);  // an offset: scaled, not shifted
+        def.position = scale_.offset(tool.offset_m);
         b2Body* body = b2world_->CreateBody(&def);
         for (const ConvexPiece& piece : tool.settings.pieces) {
             std::vector<b2Vec2> vertices;
@@ -256,8 +259,8 @@ void Box2dEngine::apply_loads() {
     for (std::size_t t = 0; t < world_.tools.size(); ++t) {
         const Tool& tool = world_.tools[t];
         const Vec2 target = motion_offset_m(tool.settings.motion, world_.time_s + dt_s_);
-        const Vec2 now = scale_.velocity_m_per_s(tool_bodies_[t]->GetPosition());  // an offset, like above
-        tool_bodies_[t]->SetLinearVelocity(scale_.velocity((1.0 / dt_s_) * (target - now)));
+        const Vec2 now = scale_.offset_m(tool_bodies_[t]->GetPosition());
+        tool_bodies_[t]->SetLinearVelocity(scale_.offset((1.0 / dt_s_) * (target - now)));
     }
 }
 
@@ -266,7 +269,7 @@ void Box2dEngine::sync_discs() {
     for (std::size_t k = 0; k < d.size(); ++k) {
         const b2Body* body = disc_bodies_[k];
         const Vec2 p = scale_.position_m(body->GetPosition());
-        const Vec2 v = scale_.velocity_m_per_s(body->GetLinearVelocity());
+        const Vec2 v = scale_.offset_m(body->GetLinearVelocity());
         d.x_m[k] = p.x;
         d.y_m[k] = p.y;
         d.vx_m_per_s[k] = v.x;
@@ -277,7 +280,7 @@ void Box2dEngine::sync_discs() {
 }
 
 nlohmann::json Box2dEngine::details() const {
-    return {{"units_per_m", scale_.units_per_m},
+    return {{"units_per_m", scale_.length_per_m},
             {"origin_y_m", scale_.origin_y_m},
             {"box2d_contacts_last_step", contacts_listed_},
             {"box2d_step_time_s", box2d_time_s_},

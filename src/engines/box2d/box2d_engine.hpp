@@ -18,6 +18,8 @@ namespace soilbin::box2d {
 class Box2dEngine final : public Engine {
 public:
     Box2dEngine(const Scenario& scenario, World world);
+    // With an explicit unit conversion (tests break it on purpose).
+    Box2dEngine(const Scenario& scenario, World world, const UnitScale& scale);
     ~Box2dEngine() override;
 
     std::string_view name() const override { return "box2d"; }
