@@ -19,8 +19,10 @@ Discs lattice_packing(const Scenario& scenario);
 // the paper scenarios, docs/paper-reconstruction.md).
 Discs rows_packing(const Scenario& scenario);
 
-// Discs read from packing.file (CSV with header x_m,y_m,r_m); each radius must
-// be one of packing.diameters_m / 2. Throws ScenarioError naming the file and
+// Discs read from packing.file (CSV with header x_m,y_m,r_m and optionally
+// vx_m_per_s, vy_m_per_s, w_rad_per_s, prescribed); each radius must be one of
+// packing.diameters_m / 2. A prescribed disc (1) keeps its velocity
+// whatever the forces, settling included: a way to load a case slowly. Throws ScenarioError naming the file and
 // line of a bad row.
 Discs file_packing(const Scenario& scenario);
 

@@ -63,10 +63,12 @@ std::size_t trim_to_surface(Discs& discs) {
     return removed;
 }
 
+// Every disc starts the run at rest, but for prescribed ones, which keep their velocity.
 void come_to_rest(Discs& d) {
-    std::fill(d.vx_m_per_s.begin(), d.vx_m_per_s.end(), 0.0);
-    std::fill(d.vy_m_per_s.begin(), d.vy_m_per_s.end(), 0.0);
-    std::fill(d.w_rad_per_s.begin(), d.w_rad_per_s.end(), 0.0);
+    for (std::size_t k = 0; k < d.size(); ++k) {
+        if (d.prescribed[k]) continue;
+        d.vx_m_per_s[k] = d.vy_m_per_s[k] = d.w_rad_per_s[k] = 0.0;
+    }
 }
 
 }  // namespace
