@@ -41,6 +41,7 @@ nlohmann::json summary_json(const Scenario& s, const Engine& engine, const Packi
         {"packing",
          {{"initial_discs", packing.initial_discs},
           {"trimmed_discs", packing.trimmed_discs},
+          {"carved_discs", packing.carved_discs},
           {"initial_max_overlap_m", packing.initial_max_overlap_m},
           {"relax_steps", packing.relax_steps},
           {"settle_time_s", packing.settle_time_s},

@@ -49,15 +49,23 @@ std::vector<std::uint8_t> shuffled_types(const PackingSettings& p, std::size_t c
 Discs lattice_packing(const Scenario& s) {
     const std::vector<Vec2> sites = lattice_sites(s);
     const std::vector<std::uint8_t> types = shuffled_types(s.packing, sites.size(), s.run.seed);
-    const std::vector<Tool> tools = tools_at_start(s);
     Discs discs;
-    for (std::size_t k = 0; k < sites.size(); ++k) {
-        const double r = 0.5 * s.packing.diameters_m[types[k]];
-        const bool in_tool = std::any_of(tools.begin(), tools.end(),
-                                         [&](const Tool& tool) { return tool_surface(tool, sites[k], r).has_value(); });
-        if (!in_tool) discs.add(sites[k], r, s.packing.masses_kg[types[k]], types[k]);
-    }
+    for (std::size_t k = 0; k < sites.size(); ++k)
+        discs.add(sites[k], 0.5 * s.packing.diameters_m[types[k]], s.packing.masses_kg[types[k]], types[k]);
     return discs;
+}
+
+std::size_t remove_discs_in_tools(Discs& discs, const std::vector<Tool>& tools) {
+    std::vector<bool> keep(discs.size(), true);
+    std::size_t removed = 0;
+    for (std::size_t k = 0; k < discs.size(); ++k) {
+        keep[k] = std::none_of(tools.begin(), tools.end(), [&](const Tool& tool) {
+            return tool_surface(tool, discs.position(k), discs.r_m[k]).has_value();
+        });
+        removed += keep[k] ? 0 : 1;
+    }
+    discs.keep_only(keep);
+    return removed;
 }
 
 Discs initial_packing(const Scenario& s) {

@@ -8,8 +8,9 @@ namespace soilbin {
 // A triangular lattice filling the bin up to packing.fill_height_m above the
 // floor, centre spacing packing.spacing_m (default: the largest diameter, so
 // that no two discs overlap), element types drawn in the exact proportions of
-// packing.fractions and shuffled with run.seed. Discs overlapping a tool at
-// its starting pose are left out.
+// packing.fractions and shuffled with run.seed. The tools are not there yet:
+// the bed is deposited without them and they are cut in afterwards
+// (simulation/prepare_packing.cpp).
 Discs lattice_packing(const Scenario& scenario);
 
 // Rows of touching discs, one largest diameter apart, each starting at a
@@ -27,5 +28,9 @@ Discs rows_packing(const Scenario& scenario);
 Discs file_packing(const Scenario& scenario);
 
 Discs initial_packing(const Scenario& scenario);
+
+// Removes the discs that overlap any of the tools (as a shank inserted into
+// the soil displaces it); returns how many.
+std::size_t remove_discs_in_tools(Discs& discs, const std::vector<Tool>& tools);
 
 }  // namespace soilbin

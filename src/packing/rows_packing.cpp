@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/rigid_surfaces.hpp"
 #include "packing/packing.hpp"
 #include "packing/split_mix.hpp"
 
@@ -27,7 +26,6 @@ Discs rows_packing(const Scenario& s) {
     const double d_max = *std::max_element(p.diameters_m.begin(), p.diameters_m.end());
     const double half_width = 0.5 * s.bin.width_m;
     const double y_floor = -s.bin.depth_m;
-    const std::vector<Tool> tools = tools_at_start(s);
     SplitMix64 rng(s.run.seed);
     Discs discs;
     // Rows one largest diameter apart cannot overlap whatever the mix; each row
@@ -37,10 +35,7 @@ Discs rows_packing(const Scenario& s) {
         std::uint8_t type = draw_type(p, rng);
         while (x_left_edge + p.diameters_m[type] <= half_width) {
             const double r = 0.5 * p.diameters_m[type];
-            const Vec2 centre{x_left_edge + r, y};
-            const bool in_tool = std::any_of(tools.begin(), tools.end(),
-                                             [&](const Tool& tool) { return tool_surface(tool, centre, r).has_value(); });
-            if (!in_tool) discs.add(centre, r, p.masses_kg[type], type);
+            discs.add({x_left_edge + r, y}, r, p.masses_kg[type], type);
             x_left_edge += 2.0 * r;  // the next disc touches this one
             type = draw_type(p, rng);
         }

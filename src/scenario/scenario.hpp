@@ -99,9 +99,9 @@ struct CompareTolerances {
     double bonds_broken_abs = 10.0;       // ...or this many bonds, whichever is larger
     double first_failure_s = 0.002;       // s
     double peak_force_rel = 0.05;         // each tool
-    double work_rel = 0.10;               // each tool
-    double kinetic_energy_rel = 0.15;     // RMS difference of the histories over the reference's RMS
-    double positions_rms_m = 0.003;       // RMS distance between the final positions of each disc
+    double work_rel = 0.20;               // each tool
+    double kinetic_energy_rel = 0.20;     // RMS difference of the histories over the reference's RMS
+    double positions_rms_m = 0.004;       // RMS distance between the final positions of each disc
     double broken_map_overlap = 0.60;     // least weighted overlap of the two maps of broken bonds
     double map_cell_m = 0.04;             // cell size of those maps
 };

@@ -78,20 +78,27 @@ PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
     PackingReport& report = prepared.report;
     World world;
     world.discs = initial_packing(s);
-    world.tools = tools_at_start(s);
+    const bool generated = s.packing.kind != PackingKind::file;
+    // A generated bed is deposited without the tools, as the field's soil was
+    // there before the shanks: deposited around them, the soil in a pocket
+    // beside a shank could not level with the rest.
+    if (!generated) world.tools = tools_at_start(s);
     report.initial_discs = world.discs.size();
 
     auto engine = std::make_unique<ReferenceEngine>(s, std::move(world));
     engine->set_tools_frozen(true);
     report.initial_max_overlap_m = engine->max_overlap_m();
-    if (s.packing.kind != PackingKind::file) {
+    if (generated) {
         relax_overlaps(*engine, s, report, progress);
-        // Deposit with the settling friction (dense), then settle to rest with
-        // the scenario's own friction, which also stops the bed sloshing.
+        // Deposit with the settling friction (dense), then cut the tools in
+        // and settle to rest with the scenario's own friction, which also
+        // stops the bed sloshing.
         engine->set_uniform_friction_deg(s.packing.settle_friction_deg);
         settle(*engine, s, s.packing.settle_s, report, progress);
         world = engine->take_world();
         report.trimmed_discs = trim_to_surface(world.discs);
+        world.tools = tools_at_start(s);
+        report.carved_discs = remove_discs_in_tools(world.discs, world.tools);
         engine = std::make_unique<ReferenceEngine>(s, std::move(world));
         engine->set_tools_frozen(true);
         settle(*engine, s, 0.5 * s.packing.settle_s, report, progress);

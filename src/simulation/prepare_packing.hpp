@@ -1,8 +1,8 @@
 #pragma once
 // From a scenario to the bonded bed a run starts from (sections 2.2-2.3):
-// initial packing, overlaps relaxed, settled under gravity with bonds off,
-// trimmed to the surface y = 0, settled again, then the special cycle joins
-// every touching pair. Done by the reference kernel for every engine, so that
+// initial packing, overlaps relaxed, deposited under gravity with bonds off
+// and without the tools, trimmed to the surface y = 0, the tools cut in,
+// settled again, then the special cycle joins every touching pair. Done by the reference kernel for every engine, so that
 // both engines start from the same packing and the same bonds.
 #include "observers/progress.hpp"
 #include "scenario/scenario.hpp"
@@ -11,8 +11,9 @@
 namespace soilbin {
 
 struct PackingReport {
-    std::size_t initial_discs = 0;     // lattice sites or file rows, tools excluded
+    std::size_t initial_discs = 0;     // lattice sites or file rows
     std::size_t trimmed_discs = 0;     // removed above the surface after settling
+    std::size_t carved_discs = 0;      // removed where the tools go, after settling
     double initial_max_overlap_m = 0;  // before relaxation
     std::int64_t relax_steps = 0;      // steps spent pushing lattice overlaps apart
     double settle_time_s = 0;          // simulated settling time, not part of run.duration_s

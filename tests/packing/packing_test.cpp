@@ -46,15 +46,21 @@ TEST_CASE("the seed picks the arrangement; the same seed the same one", "[packin
     CHECK(lattice_packing(s).type != a.type);
 }
 
-TEST_CASE("discs overlapping a tool are left out of the lattice", "[packing]") {
+TEST_CASE("the tools are cut out of a packing", "[packing]") {
     Scenario s = lattice_scenario();
     ToolSettings block;
     block.name = "block";
     block.pieces = {ConvexPiece{{{-0.03, -0.06}, {0.03, -0.06}, {0.03, -0.03}, {-0.03, -0.03}}}};
     s.tools = {block};
-    const Discs with_tool = lattice_packing(s);
-    CHECK(with_tool.size() < lattice_packing(lattice_scenario()).size());
-    const Tool tool = tools_at_start(s)[0];
+    Discs with_tool = lattice_packing(s);
+    const std::size_t before = with_tool.size();
+    const std::vector<Tool> tools = tools_at_start(s);
+    // 6 cm x 3 cm of a lattice with 8 mm x 6.93 mm cells: about 30 sites, more with the rim.
+    const std::size_t removed = remove_discs_in_tools(with_tool, tools);
+    CHECK(removed >= 25);
+    CHECK(removed <= 60);
+    CHECK(with_tool.size() == before - removed);
+    const Tool& tool = tools[0];
     for (std::size_t k = 0; k < with_tool.size(); ++k)
         CHECK_FALSE(tool_surface(tool, with_tool.position(k), with_tool.r_m[k]).has_value());
 }

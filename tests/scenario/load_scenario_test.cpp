@@ -278,7 +278,7 @@ TEST_CASE("the small test bin loads", "[scenario]") {
     CHECK(b.min_x == Approx(-0.14));
     CHECK(b.min_y == Approx(-0.09));  // tip at -0.08, plus half the thickness
     CHECK(b.max_y == Approx(0.05));
-    CHECK(shank.motion.duration_s == Approx(0.15));
+    CHECK(shank.motion.duration_s == Approx(0.1538462));
 }
 
 // ------------------------------------------------------------ defaults

@@ -68,8 +68,14 @@ TEST_CASE("two curved shanks crack the bed above their tips and leave the rest i
     const auto s = run_paper("two-curved-shanks", {"run.duration_s=0.25"}, out);
     // The paper's 13,167 elements, within 3% (docs/paper-reconstruction.md).
     CHECK(s["elements"].get<double>() == Approx(13167).epsilon(0.03));
-    CHECK(s["bonds_broken"]["tensile"].get<int>() > 500);
-    CHECK(s["bonds_broken"]["shear_compression"].get<int>() > 0);
+    // Table 2's bonds are far weaker in tension (23.6 N at 35 um) than in shear
+    // (65.9 N after 0.73 mm of slip): breaks are tensile with few exceptions
+    // (docs/physics.md). A shear limit that ignored the cohesion would break
+    // thousands in shear.
+    const int tensile = s["bonds_broken"]["tensile"].get<int>();
+    const int shear = s["bonds_broken"]["shear_compression"].get<int>() + s["bonds_broken"]["shear_tension"].get<int>();
+    CHECK(tensile > 500);
+    CHECK(shear < 0.05 * tensile);
     for (const auto& tool : s["tools"]) {
         CHECK(tool["peak_force_N"].get<double>() > 100.0);
         CHECK(tool["work_on_soil_J"].get<double>() > 0.0);
