@@ -155,6 +155,43 @@ RunSettings read_run(TomlReader& r) {
     return run;
 }
 
+// Snapshot files are named by the millisecond, so two snapshots must be at
+// least that far apart.
+constexpr double kSnapshotSpacing_s = 1e-3;
+
+// run.snapshots_s, read after the tools because its default depends on them.
+std::vector<double> read_snapshots(TomlReader& r, const RunSettings& run, const std::vector<ToolSettings>& tools) {
+    const std::string key = "run.snapshots_s";
+    if (!r.has(key)) {
+        // The start, the end of each tool's motion (the soil as the tool left
+        // it), and the end of the run.
+        std::vector<double> ends_s;
+        for (const ToolSettings& tool : tools)
+            if (tool.motion.kind != MotionKind::fixed) ends_s.push_back(tool.motion.start_s + tool.motion.duration_s);
+        std::sort(ends_s.begin(), ends_s.end());
+        std::vector<double> times{0.0};
+        for (const double t : ends_s)
+            if (t - times.back() >= kSnapshotSpacing_s && run.duration_s - t >= kSnapshotSpacing_s) times.push_back(t);
+        if (run.duration_s - times.back() >= kSnapshotSpacing_s) times.push_back(run.duration_s);
+        return times;
+    }
+    const auto given = r.number_array(key, "s, increasing times in [0, run.duration_s] to save for the pictures",
+                                      P::optional);
+    if (!given) return {};
+    for (std::size_t i = 0; i < given->size(); ++i) {
+        const std::string element = key + "[" + std::to_string(i) + "]";
+        const double t = (*given)[i];
+        if (!(t >= 0.0 && t <= run.duration_s))
+            r.error_at(element, element + " = " + number_text(t) + " must be in [0, run.duration_s = " +
+                                    number_text(run.duration_s) + "]");
+        else if (i > 0 && !(t - (*given)[i - 1] >= kSnapshotSpacing_s - 1e-12))
+            r.error_at(element, element + " = " + number_text(t) + " must be at least 1 ms after " + key + "[" +
+                                    std::to_string(i - 1) + "] = " + number_text((*given)[i - 1]) +
+                                    " (increasing; snapshot files are named by the millisecond)");
+    }
+    return *given;
+}
+
 ContactSettings read_contact(TomlReader& r) {
     ContactSettings c;
     r.table("contact", "the contact and bond law of Table 2", P::required);
@@ -548,6 +585,7 @@ Scenario read_scenario(const toml::table& table, const fs::path& file, std::set<
         if (bin_ok && tools[i].geometry_ok) check_tool_in_bin(r, i, tools[i].tool, s.bin);
         s.tools.push_back(tools[i].tool);
     }
+    s.run.snapshots_s = read_snapshots(r, s.run, s.tools);
     r.report_unknown_keys();
     if (!r.ok()) throw ScenarioError(r.errors());
     return s;

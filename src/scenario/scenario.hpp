@@ -20,6 +20,10 @@ struct RunSettings {
     double gravity_m_per_s2 = 9.81;   // acts in -y
     double output_every_s = 1e-3;     // timeseries.csv sampling interval
     double global_damping_per_s = 0;  // viscous damping of the run itself (0: none, as in the paper)
+    // Times at which the disc positions and tool offsets are saved for the
+    // pictures, increasing, each in [0, duration_s]. Absent in the file: the
+    // start, the end of each tool's motion within the run, and the end.
+    std::vector<double> snapshots_s;
 };
 
 struct BinSettings {

@@ -9,6 +9,7 @@
 #include "observers/atomic_file.hpp"
 #include "observers/final_state_csv.hpp"
 #include "observers/progress.hpp"
+#include "observers/snapshots.hpp"
 #include "observers/summary_json.hpp"
 #include "observers/timeseries_csv.hpp"
 #include "simulation/prepare_packing.hpp"
@@ -39,10 +40,13 @@ nlohmann::json run_simulation(const Scenario& s, const RunOptions& options) {
     const auto steps = static_cast<std::int64_t>(std::llround(s.run.duration_s / s.run.dt_s));
     const auto sample_every = std::max<std::int64_t>(1, std::llround(s.run.output_every_s / s.run.dt_s));
     const auto run_start = std::chrono::steady_clock::now();
+    SnapshotRecorder snapshots(s.run.snapshots_s);
     timeseries.sample(engine->world());
+    snapshots.observe(engine->world(), s.run.dt_s);
     for (std::int64_t k = 1; k <= steps; ++k) {
         engine->step();
         if (k % sample_every == 0 || k == steps) timeseries.sample(engine->world());
+        snapshots.observe(engine->world(), s.run.dt_s);
         progress.update("run", engine->world().time_s, s.run.duration_s, k, engine->world());
     }
     timing.wall_time_s = seconds_since(run_start);
@@ -55,6 +59,7 @@ nlohmann::json run_simulation(const Scenario& s, const RunOptions& options) {
     write_file_atomically(out / "particles_final.csv", particles_csv(engine->world().discs));
     write_file_atomically(out / "bonds_final.csv", bonds_csv(engine->world().bonds));
     write_file_atomically(out / "timeseries.csv", timeseries.csv());
+    snapshots.write(out);
     write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
     progress.message("run: " + std::to_string(steps) + " steps in " + std::to_string(timing.wall_time_s) + " s, " +
                      std::to_string(static_cast<long long>(summary["particle_steps_per_second"].get<double>())) +

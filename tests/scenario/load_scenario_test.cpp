@@ -306,6 +306,32 @@ TEST_CASE("absent optional keys take their documented defaults", "[scenario]") {
     CHECK(s.tools[0].motion.start_s == 0.0);
 }
 
+TEST_CASE("snapshots default to the start, the end of each motion and the end of the run", "[scenario][snapshots]") {
+    // kBase: a 0.5 s run whose chisel vibrates for 1.0 s, past the end: start and end only.
+    CHECK(load_scenario_from_string(kBase, kInline).run.snapshots_s == std::vector<double>{0.0, 0.5});
+    const Scenario longer = load_scenario_from_string(with(kBase, "duration_s = 0.5", "duration_s = 1.3"), kInline);
+    CHECK(longer.run.snapshots_s == std::vector<double>{0.0, 1.0, 1.3});
+    const Scenario chisel = load_scenario(kSourceDir / "scenarios/paper/curved-shanks-and-chisel.toml");
+    const std::vector<double> expected{0.0, 1.0, 2.0, 2.3};  // shanks end at 1.0 s, chisel at 2.0 s
+    REQUIRE(chisel.run.snapshots_s.size() == expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) CHECK(chisel.run.snapshots_s[i] == Approx(expected[i]));
+}
+
+TEST_CASE("given snapshot times are kept, and must be increasing and within the run", "[scenario][snapshots]") {
+    const std::string given = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nsnapshots_s = [0.1, 0.25, 0.5]");
+    CHECK(load_scenario_from_string(given, kInline).run.snapshots_s == std::vector<double>{0.1, 0.25, 0.5});
+    const std::string none = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nsnapshots_s = []");
+    CHECK(load_scenario_from_string(none, kInline).run.snapshots_s.empty());
+
+    const std::string late = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nsnapshots_s = [0.1, 0.7]");
+    message_with(errors_of(late), {at_line(late, "snapshots_s"), "run.snapshots_s[1] = 0.7 must be in [0, "
+                                                                  "run.duration_s = 0.5]"});
+    const std::string back = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nsnapshots_s = [0.3, 0.2]");
+    message_with(errors_of(back), {"run.snapshots_s[1] = 0.2 must be at least 1 ms after run.snapshots_s[0] = 0.3"});
+    const std::string same_ms = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nsnapshots_s = [0.3, 0.3004]");
+    message_with(errors_of(same_ms), {"run.snapshots_s[1]", "named by the millisecond"});
+}
+
 TEST_CASE("integers are accepted where a number is expected", "[scenario]") {
     const Scenario s = load_scenario_from_string(with(kBase, "duration_s = 0.5", "duration_s = 2"), kInline);
     CHECK(s.run.duration_s == 2.0);
