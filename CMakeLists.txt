@@ -3,7 +3,7 @@ project(soilbin VERSION 0.1.0 LANGUAGES CXX)
 
 # soilbin: a 2D bonded-disc DEM of a vibrating subsoiler cracking cohesive soil.
 # Layout: bonds/ (the shared contact and bond law), src/ (scenario, packing,
-# engines, simulation, observers, cli), tests/ (mirrors src/ and bonds/).
+# engines, simulation, observers, pictures, cli), tests/ (mirrors src/ and bonds/).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,6 +20,8 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # Reproducible floating point: no fused multiply-add contraction, so that a
 # run gives the same bits whatever the compiler decides to fuse.
@@ -53,14 +55,24 @@ add_library(soilbin_core STATIC
   src/observers/timeseries_csv.cpp
   src/observers/final_state_csv.cpp
   src/observers/progress.cpp
+  src/observers/snapshots.cpp
+  src/pictures/results_files.cpp
+  src/pictures/surface_profile.cpp
+  src/pictures/text.cpp
+  src/pictures/bin_picture.cpp
+  src/pictures/plot.cpp
+  src/pictures/run_plots.cpp
+  src/pictures/image_file.cpp
+  src/pictures/render_results.cpp
   src/cli/commands.cpp
 )
 # libfccp's header trips a GCC 12 warning about its own strncpy.
-set_source_files_properties(src/packing/file_packing.cpp tests/simulation/paper_scenarios_test.cpp
+set_source_files_properties(src/packing/file_packing.cpp src/pictures/results_files.cpp
+                            tests/simulation/paper_scenarios_test.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
 target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(soilbin_core PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-                      CLI11::CLI11 OpenMP::OpenMP_CXX)
+                      CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::CAIRO)
 
 add_executable(soilbin src/cli/main.cpp)
 target_link_libraries(soilbin PRIVATE soilbin_core)
@@ -83,6 +95,10 @@ if(SOILBIN_TESTS)
     tests/engines/reference/rest_stability_test.cpp
     tests/simulation/paper_scenarios_test.cpp
     tests/cli/cli_test.cpp
+    tests/pictures/pixel_map_test.cpp
+    tests/pictures/plot_test.cpp
+    tests/pictures/surface_profile_test.cpp
+    tests/pictures/render_test.cpp
   )
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)

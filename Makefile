@@ -5,7 +5,7 @@ BUILD_DIR ?= build
 SCENARIO  ?= scenarios/paper/two-curved-shanks.toml
 JOBS      ?= $(shell nproc)
 DEBIAN_PACKAGES = build-essential cmake libbox2d-dev libeigen3-dev catch2 libfccp-dev \
-                  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libcairo2-dev libbenchmark-dev
+                  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libcairo2-dev pkg-config libbenchmark-dev
 
 .PHONY: deps build run test clean
 

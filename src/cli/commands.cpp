@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "packing/packing.hpp"
+#include "pictures/render_results.hpp"
 #include "scenario/derived.hpp"
 #include "scenario/load_scenario.hpp"
 #include "simulation/run_simulation.hpp"
@@ -23,7 +24,17 @@ struct Arguments {
     std::string out_dir;
     int threads = 1;
     bool quiet = false;
+    bool no_pictures = false;
+    std::string results_dir;
+    pictures::RenderOptions render;
 };
+
+// The pictures and plots of a results folder; prints where they went.
+void render_into(const std::filesystem::path& dir, const pictures::RenderOptions& options) {
+    const auto written = pictures::render_results(dir, options);
+    std::printf("pictures: %zu files in %s and %s\n", written.size(), (dir / "pictures").string().c_str(),
+                (dir / "plots").string().c_str());
+}
 
 int command_run(const Arguments& a) {
     const Scenario s = load_scenario(a.scenario, a.overrides);
@@ -48,6 +59,14 @@ int command_run(const Arguments& a) {
                 broken["tensile"].get<std::size_t>(), broken["shear_compression"].get<std::size_t>(),
                 broken["shear_tension"].get<std::size_t>());
     std::printf("results: %s\n", options.out_dir.string().c_str());
+    if (!a.no_pictures) render_into(options.out_dir, a.render);
+    return 0;
+}
+
+int command_render(const Arguments& a) {
+    if (!std::filesystem::is_directory(a.results_dir))
+        throw std::invalid_argument(a.results_dir + ": no such results folder");
+    render_into(a.results_dir, a.render);
     return 0;
 }
 
@@ -105,6 +124,16 @@ int soilbin_main(int argc, char** argv) {
     run->add_option("--set", a.overrides, "override a key: --set run.duration_s=0.1");
     run->add_option("--threads", a.threads, "worker threads")->check(CLI::PositiveNumber);
     run->add_flag("--quiet", a.quiet, "no progress on stderr");
+    run->add_flag("--no-pictures", a.no_pictures, "skip the pictures and plots at the end");
+    CLI::App* render = app.add_subcommand("render", "redraw the pictures and plots of a results folder");
+    render->add_option("results", a.results_dir, "results folder of a run")->required();
+    for (CLI::App* sub : {run, render}) {
+        sub->add_flag("--svg", a.render.svg, "also write the pictures and plots as SVG");
+        sub->add_flag("--pdf", a.render.pdf, "also write the pictures and plots as PDF");
+        sub->add_flag("--colour-modes", a.render.colour_modes, "draw broken bonds coloured by failure mode");
+        sub->add_flag("--colour-displacement", a.render.colour_displacement,
+                      "fill the discs coloured by their displacement since t = 0");
+    }
     CLI::App* info = app.add_subcommand("info", "validate a scenario and print its derived quantities");
     info->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
     info->add_option("--set", a.overrides, "override a key: --set run.dt_s=2e-5");
@@ -114,7 +143,9 @@ int soilbin_main(int argc, char** argv) {
         return app.exit(e) == 0 ? 0 : 2;
     }
     try {
-        return run->parsed() ? command_run(a) : command_info(a);
+        if (run->parsed()) return command_run(a);
+        if (render->parsed()) return command_render(a);
+        return command_info(a);
     } catch (const ScenarioError& e) {
         std::cerr << "soilbin: invalid scenario:\n" << e.what() << "\n";
         return 2;

@@ -1,0 +1,38 @@
+#pragma once
+// `soilbin render`: every picture and plot of a results folder, from its
+// saved files alone (docs/pictures.md):
+//   pictures/snapshot_<ms>ms.png  one per snapshot (snapshots/index.json)
+//   pictures/strip.png            the snapshots one under the other (the paper's Fig. 14)
+//   pictures/final.png            the end of the run
+//   plots/bonds_broken.png, tool_forces.png, kinetic_energy.png, surface_profile.png
+// Each is written whole (image_file.hpp). `soilbin run` calls it at the end.
+#include <filesystem>
+#include <vector>
+
+#include "pictures/bin_picture.hpp"
+#include "pictures/pixel_map.hpp"
+
+namespace soilbin::pictures {
+
+struct RenderOptions {
+    bool svg = false, pdf = false;  // also write each picture and plot as SVG, PDF
+    bool colour_modes = false;
+    bool colour_displacement = false;
+};
+
+// Renders what is in `results_dir`; returns the files written. Throws
+// std::runtime_error (a missing or malformed file) or ScenarioError (its
+// scenario.toml no longer loads).
+std::vector<std::filesystem::path> render_results(const std::filesystem::path& results_dir,
+                                                  const RenderOptions& options);
+
+// The frame every picture of a run shares: the bin 2000 px wide, from below
+// the floor to above the highest disc or tool vertex in any of the states,
+// with a band on top for the time, the legends and the scale bar.
+PixelMap picture_map(const BinSettings& bin, double highest_m);
+
+// The displacement at the top of the colour scale: the 99th percentile of the
+// discs' displacements, rounded up to 1, 2 or 5 times a power of ten.
+double displacement_full_scale_m(const DiscPositions& initial, const DiscPositions& final_discs);
+
+}  // namespace soilbin::pictures

@@ -1,0 +1,28 @@
+#pragma once
+// The plots of a run, from timeseries.csv and the particle files: bonds
+// broken by mode, each tool's vertical and horizontal force, the kinetic
+// energy, and the final surface profile against the initial one.
+#include <filesystem>
+#include <vector>
+
+#include "pictures/image_file.hpp"
+#include "pictures/plot.hpp"
+#include "pictures/results_files.hpp"
+#include "pictures/surface_profile.hpp"
+#include "scenario/scenario.hpp"
+
+namespace soilbin::pictures {
+
+PlotSpec bonds_broken_plot(const Timeseries& timeseries);
+// The soil's force on each tool: its vertical (fy) or horizontal (fx) component.
+PlotSpec tool_force_plot(const Timeseries& timeseries, const Scenario& scenario, bool vertical);
+PlotSpec kinetic_energy_plot(const Timeseries& timeseries);
+PlotSpec surface_profile_plot(const SurfaceProfile& initial, const SurfaceProfile& final_profile);
+
+// Writes bonds_broken, tool_forces, kinetic_energy and surface_profile into
+// `folder` in `format`; returns the paths written.
+std::vector<std::filesystem::path> write_run_plots(const std::filesystem::path& folder, ImageFormat format,
+                                                   const Scenario& scenario, const Timeseries& timeseries,
+                                                   const DiscPositions& initial, const DiscPositions& final_discs);
+
+}  // namespace soilbin::pictures
