@@ -13,6 +13,8 @@ namespace {
 
 using bonds::FailureMode;
 
+constexpr double kDiscAlpha = 0.55;  // displacement tints over the white page
+
 // Sizes of text and marks scale with the picture, so that a strip panel or a
 // small bin reads like the full picture of the paper's bin.
 struct Sizes {
@@ -43,8 +45,9 @@ void draw_discs_by_displacement(cairo_t* cr, const PixelMap& map, const DiscPosi
     for (std::size_t k = 0; k < now.size(); ++k) {
         const double d = length(now.centre_m[k] - initial.centre_m[k]);
         const Vec2 c = map.to_px(now.centre_m[k]);
-        set_colour(cr, viridis(d / full_scale_m));
-        cairo_arc(cr, c.x, c.y, map.length_px(now.r_m[k]), 0.0, 2.0 * M_PI);
+        // Tints, a little smaller than the disc, so that the bonds drawn over them stay readable.
+        set_colour(cr, viridis(d / full_scale_m), kDiscAlpha);
+        cairo_arc(cr, c.x, c.y, 0.9 * map.length_px(now.r_m[k]), 0.0, 2.0 * M_PI);
         cairo_fill(cr);
     }
 }
@@ -66,7 +69,10 @@ void draw_bin_outline(cairo_t* cr, const PixelMap& map, const BinSettings& bin, 
 void draw_bonds(cairo_t* cr, const PixelMap& map, const BinState& state, const std::vector<SavedBond>& bonds,
                 const Sizes& s, bool colour_modes) {
     const auto& c = state.discs->centre_m;
-    cairo_set_line_width(cr, s.bond_px);
+    // At least 0.8 device pixels, so that the half-size panels of the strip keep dark lines.
+    double dx = 1.0, dy = 0.0;
+    cairo_user_to_device_distance(cr, &dx, &dy);
+    cairo_set_line_width(cr, std::max(s.bond_px, 0.8 / std::hypot(dx, dy)));
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     if (colour_modes) {
         for (const FailureMode mode : {FailureMode::tensile, FailureMode::shear_compression, FailureMode::shear_tension}) {
@@ -98,9 +104,13 @@ void draw_tools(cairo_t* cr, const PixelMap& map, const Scenario& scenario, cons
     for (std::size_t t = 0; t < scenario.tools.size(); ++t) {
         const Vec2 offset = t < state.tool_offsets_m.size() ? state.tool_offsets_m[t] : Vec2{};
         for (const ConvexPiece& piece : scenario.tools[t].pieces) {
+            // A sub-path per piece: the move_to keeps the pieces from joining up.
+            bool first = true;
             for (const Vec2 v : piece.vertices_m) {
                 const Vec2 p = map.to_px(v + offset);
-                cairo_line_to(cr, p.x, p.y);
+                if (first) cairo_move_to(cr, p.x, p.y);
+                else cairo_line_to(cr, p.x, p.y);
+                first = false;
             }
             cairo_close_path(cr);
         }
@@ -159,7 +169,7 @@ void draw_displacement_scale(cairo_t* cr, double x, const Sizes& s, double full_
     x += draw_text(cr, x, y, "displacement 0", size, Align::start, Align::centre) + 10.0 * s.unit;
     constexpr int kSteps = 64;
     for (int k = 0; k < kSteps; ++k) {
-        set_colour(cr, viridis((k + 0.5) / kSteps));
+        set_colour(cr, viridis((k + 0.5) / kSteps), kDiscAlpha);
         cairo_rectangle(cr, x + width * k / kSteps, y - 0.5 * height, width / kSteps + 0.5, height);
         cairo_fill(cr);
     }

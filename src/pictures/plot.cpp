@@ -137,7 +137,7 @@ void draw_series(cairo_t* cr, const Frame& f, const Series& s) {
     cairo_restore(cr);
 }
 
-void draw_legend(cairo_t* cr, const Frame& f, const std::vector<Series>& series) {
+void draw_legend(cairo_t* cr, const Frame& f, const std::vector<Series>& series, LegendPlace place) {
     std::vector<const Series*> named;
     double widest = 0.0;
     for (const Series& s : series)
@@ -148,7 +148,18 @@ void draw_legend(cairo_t* cr, const Frame& f, const std::vector<Series>& series)
     if (named.empty()) return;
     const double row = 1.4 * kText, pad = 10.0, swatch = 36.0;
     const double width = pad + swatch + 10.0 + widest + pad, height = pad + row * named.size() + pad - 0.4 * kText;
-    const double x = f.inner.x + f.inner.width - width - 12.0, y = f.inner.y + 12.0;
+    const double left = f.inner.x + 12.0, right = f.inner.x + f.inner.width - width - 12.0;
+    const double top = f.inner.y + 12.0, bottom = f.inner.y + f.inner.height - height - 12.0;
+    double x = right, y = top;
+    switch (place) {
+        case LegendPlace::top_right: break;
+        case LegendPlace::top_left: x = left; break;
+        case LegendPlace::bottom_right: y = bottom; break;
+        case LegendPlace::bottom_centre:
+            x = f.inner.x + 0.5 * (f.inner.width - width);
+            y = bottom;
+            break;
+    }
     set_colour(cr, kBackground, 0.88);
     cairo_rectangle(cr, x, y, width, height);
     cairo_fill_preserve(cr);
@@ -195,7 +206,7 @@ void draw_plot(cairo_t* cr, Rect area, const PlotSpec& plot) {
     }
     draw_axes(cr, f, plot);
     for (const Series& s : plot.series) draw_series(cr, f, s);
-    draw_legend(cr, f, plot.series);
+    draw_legend(cr, f, plot.series, plot.legend);
     cairo_restore(cr);
 }
 

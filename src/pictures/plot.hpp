@@ -29,6 +29,9 @@ struct Series {
     bool dashed = false;
 };
 
+// Where the legend sits inside the frame: where the curves leave room.
+enum class LegendPlace { top_right, top_left, bottom_right, bottom_centre };
+
 struct PlotSpec {
     std::string title;
     std::string x_label, y_label;  // with units: "time t (s)"
@@ -36,6 +39,7 @@ struct PlotSpec {
     // Axis ranges; absent: the data's range (x) or its range widened to ticks (y).
     std::optional<std::pair<double, double>> x_range, y_range;
     bool y_includes_zero = false;
+    LegendPlace legend = LegendPlace::top_right;
 };
 
 struct Rect {

@@ -30,6 +30,7 @@ PlotSpec bonds_broken_plot(const Timeseries& t) {
     plot.x_label = kTimeLabel;
     plot.y_label = "bonds broken";
     plot.y_includes_zero = true;
+    plot.legend = LegendPlace::top_left;  // the counts only grow
     Series total;
     total.name = "all modes";
     total.x = t.column("time_s");
@@ -76,6 +77,7 @@ PlotSpec surface_profile_plot(const SurfaceProfile& initial, const SurfaceProfil
     plot.title = "Soil surface: highest disc top in 1 cm bins";
     plot.x_label = "x (m)";
     plot.y_label = "surface height (mm)";
+    plot.legend = LegendPlace::bottom_centre;  // between the tools, below the heaved surface
     for (const auto& [profile, name, colour, dashed] :
          {std::tuple{&initial, "at bonding (t = 0)", kWall, true},
           std::tuple{&final_profile, "at the end", series_colour(1), false}}) {
