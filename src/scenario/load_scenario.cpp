@@ -163,14 +163,16 @@ constexpr double kSnapshotSpacing_s = 1e-3;
 std::vector<double> read_snapshots(TomlReader& r, const RunSettings& run, const std::vector<ToolSettings>& tools) {
     const std::string key = "run.snapshots_s";
     if (!r.has(key)) {
-        // The start, the end of each tool's motion (the soil as the tool left
-        // it), and the end of the run.
-        std::vector<double> ends_s;
+        // The start; the quarter points of each tool's motion, so that the
+        // pictures show the cracks open (the paper's Fig. 14); the end.
+        std::vector<double> during_s;
         for (const ToolSettings& tool : tools)
-            if (tool.motion.kind != MotionKind::fixed) ends_s.push_back(tool.motion.start_s + tool.motion.duration_s);
-        std::sort(ends_s.begin(), ends_s.end());
+            if (tool.motion.kind != MotionKind::fixed)
+                for (const double quarter : {0.25, 0.5, 0.75, 1.0})
+                    during_s.push_back(tool.motion.start_s + quarter * tool.motion.duration_s);
+        std::sort(during_s.begin(), during_s.end());
         std::vector<double> times{0.0};
-        for (const double t : ends_s)
+        for (const double t : during_s)
             if (t - times.back() >= kSnapshotSpacing_s && run.duration_s - t >= kSnapshotSpacing_s) times.push_back(t);
         if (run.duration_s - times.back() >= kSnapshotSpacing_s) times.push_back(run.duration_s);
         return times;

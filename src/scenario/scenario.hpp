@@ -22,7 +22,7 @@ struct RunSettings {
     double global_damping_per_s = 0;  // viscous damping of the run itself (0: none, as in the paper)
     // Times at which the disc positions and tool offsets are saved for the
     // pictures, increasing, each in [0, duration_s]. Absent in the file: the
-    // start, the end of each tool's motion within the run, and the end.
+    // start, the quarter points of each tool's motion within the run, and the end.
     std::vector<double> snapshots_s;
 };
 

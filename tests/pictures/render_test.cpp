@@ -171,6 +171,15 @@ TEST_CASE("colouring by failure mode draws the broken bond in its mode's colour"
     CHECK(fs::exists(dir / "plots" / "tool_forces.svg"));
 }
 
+TEST_CASE("a results folder without snapshots gets the final picture and the plots", "[pictures][render]") {
+    const fs::path dir = hand_made_results();
+    fs::remove_all(dir / "snapshots");
+    const auto written = render_results(dir, RenderOptions{});
+    CHECK(written.size() == 5);  // final and 4 plots
+    CHECK(fs::exists(dir / "pictures" / "final.png"));
+    CHECK_FALSE(fs::exists(dir / "pictures" / "strip.png"));
+}
+
 TEST_CASE("a results folder that lacks a file is refused with its name", "[pictures][render]") {
     const fs::path dir = hand_made_results();
     fs::remove(dir / "bonds_final.csv");

@@ -306,15 +306,21 @@ TEST_CASE("absent optional keys take their documented defaults", "[scenario]") {
     CHECK(s.tools[0].motion.start_s == 0.0);
 }
 
-TEST_CASE("snapshots default to the start, the end of each motion and the end of the run", "[scenario][snapshots]") {
-    // kBase: a 0.5 s run whose chisel vibrates for 1.0 s, past the end: start and end only.
-    CHECK(load_scenario_from_string(kBase, kInline).run.snapshots_s == std::vector<double>{0.0, 0.5});
-    const Scenario longer = load_scenario_from_string(with(kBase, "duration_s = 0.5", "duration_s = 1.3"), kInline);
-    CHECK(longer.run.snapshots_s == std::vector<double>{0.0, 1.0, 1.3});
-    const Scenario chisel = load_scenario(kSourceDir / "scenarios/paper/curved-shanks-and-chisel.toml");
-    const std::vector<double> expected{0.0, 1.0, 2.0, 2.3};  // shanks end at 1.0 s, chisel at 2.0 s
-    REQUIRE(chisel.run.snapshots_s.size() == expected.size());
-    for (std::size_t i = 0; i < expected.size(); ++i) CHECK(chisel.run.snapshots_s[i] == Approx(expected[i]));
+TEST_CASE("snapshots default to the start, the quarter points of each motion and the end of the run",
+          "[scenario][snapshots]") {
+    const auto check_times = [](const Scenario& s, const std::vector<double>& expected) {
+        REQUIRE(s.run.snapshots_s.size() == expected.size());
+        for (std::size_t i = 0; i < expected.size(); ++i) CHECK(s.run.snapshots_s[i] == Approx(expected[i]));
+    };
+    // kBase: a 0.5 s run whose chisel vibrates for 1.0 s: its quarter point, then the end (= its half point).
+    check_times(load_scenario_from_string(kBase, kInline), {0.0, 0.25, 0.5});
+    check_times(load_scenario_from_string(with(kBase, "duration_s = 0.5", "duration_s = 1.3"), kInline),
+                {0.0, 0.25, 0.5, 0.75, 1.0, 1.3});
+    // The shanks vibrate from 0 to 1.0 s, the chisel from 1.0 to 2.0 s.
+    check_times(load_scenario(kSourceDir / "scenarios/paper/curved-shanks-and-chisel.toml"),
+                {0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.3});
+    // Without a moving tool: the start and the end.
+    check_times(load_scenario_from_string(with(kBase, "kind = \"sine\"", "kind = \"static\""), kInline), {0.0, 0.5});
 }
 
 TEST_CASE("given snapshot times are kept, and must be increasing and within the run", "[scenario][snapshots]") {
