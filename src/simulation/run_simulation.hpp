@@ -19,8 +19,9 @@ struct RunOptions {
 };
 
 // Runs the scenario and writes summary.json, timeseries.csv,
-// particles_initial.csv, particles_final.csv and bonds_final.csv to out_dir.
-// Returns the summary.
+// particles_initial.csv, particles_final.csv, bonds_final.csv and snapshots/
+// to out_dir. Returns the summary. (The pictures are drawn from these files
+// afterwards: pictures::render_results.)
 nlohmann::json run_simulation(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace soilbin
