@@ -63,7 +63,9 @@ add_library(soilbin_core STATIC
   src/pictures/plot.cpp
   src/pictures/run_plots.cpp
   src/pictures/image_file.cpp
+  src/pictures/saved_run.cpp
   src/pictures/render_results.cpp
+  src/pictures/montage.cpp
   src/cli/commands.cpp
 )
 # libfccp's header trips a GCC 12 warning about its own strncpy.

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "packing/packing.hpp"
+#include "pictures/montage.hpp"
 #include "pictures/render_results.hpp"
 #include "scenario/derived.hpp"
 #include "scenario/load_scenario.hpp"
@@ -27,6 +28,8 @@ struct Arguments {
     bool no_pictures = false;
     std::string results_dir;
     pictures::RenderOptions render;
+    std::string montage_out;
+    std::vector<std::string> montage_dirs, montage_labels;
 };
 
 // The pictures and plots of a results folder; prints where they went.
@@ -60,6 +63,27 @@ int command_run(const Arguments& a) {
                 broken["shear_tension"].get<std::size_t>());
     std::printf("results: %s\n", options.out_dir.string().c_str());
     if (!a.no_pictures) render_into(options.out_dir, a.render);
+    return 0;
+}
+
+int command_montage(const Arguments& a) {
+    if (!a.montage_labels.empty() && a.montage_labels.size() != a.montage_dirs.size())
+        throw std::invalid_argument("montage: " + std::to_string(a.montage_labels.size()) + " labels for " +
+                                    std::to_string(a.montage_dirs.size()) + " results folders");
+    std::vector<pictures::MontagePanel> panels;
+    for (std::size_t k = 0; k < a.montage_dirs.size(); ++k) {
+        if (!std::filesystem::is_directory(a.montage_dirs[k]))
+            throw std::invalid_argument(a.montage_dirs[k] + ": no such results folder");
+        panels.push_back({a.montage_dirs[k], a.montage_labels.empty() ? std::string() : a.montage_labels[k]});
+    }
+    std::filesystem::path stem = a.montage_out;
+    if (stem.extension() == ".png" || stem.extension() == ".svg" || stem.extension() == ".pdf") stem.replace_extension();
+    if (stem.has_parent_path()) std::filesystem::create_directories(stem.parent_path());
+    std::vector<pictures::ImageFormat> formats{pictures::ImageFormat::png};
+    if (a.render.svg) formats.push_back(pictures::ImageFormat::svg);
+    if (a.render.pdf) formats.push_back(pictures::ImageFormat::pdf);
+    for (const pictures::ImageFormat format : formats)
+        std::printf("montage: %s\n", pictures::write_montage(stem, format, panels, a.render).string().c_str());
     return 0;
 }
 
@@ -127,7 +151,11 @@ int soilbin_main(int argc, char** argv) {
     run->add_flag("--no-pictures", a.no_pictures, "skip the pictures and plots at the end");
     CLI::App* render = app.add_subcommand("render", "redraw the pictures and plots of a results folder");
     render->add_option("results", a.results_dir, "results folder of a run")->required();
-    for (CLI::App* sub : {run, render}) {
+    CLI::App* montage = app.add_subcommand("montage", "the final pictures of several runs, labelled, in one picture");
+    montage->add_option("out", a.montage_out, "picture to write (.png; also .svg/.pdf with --svg/--pdf)")->required();
+    montage->add_option("results", a.montage_dirs, "results folders, in order")->required();
+    montage->add_option("--label", a.montage_labels, "one label per folder, in order (default: the folder names)");
+    for (CLI::App* sub : {run, render, montage}) {
         sub->add_flag("--svg", a.render.svg, "also write the pictures and plots as SVG");
         sub->add_flag("--pdf", a.render.pdf, "also write the pictures and plots as PDF");
         sub->add_flag("--colour-modes", a.render.colour_modes, "draw broken bonds coloured by failure mode");
@@ -145,6 +173,7 @@ int soilbin_main(int argc, char** argv) {
     try {
         if (run->parsed()) return command_run(a);
         if (render->parsed()) return command_render(a);
+        if (montage->parsed()) return command_montage(a);
         return command_info(a);
     } catch (const ScenarioError& e) {
         std::cerr << "soilbin: invalid scenario:\n" << e.what() << "\n";

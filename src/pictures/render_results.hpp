@@ -11,6 +11,7 @@
 
 #include "pictures/bin_picture.hpp"
 #include "pictures/pixel_map.hpp"
+#include "pictures/saved_run.hpp"
 
 namespace soilbin::pictures {
 
@@ -26,10 +27,8 @@ struct RenderOptions {
 std::vector<std::filesystem::path> render_results(const std::filesystem::path& results_dir,
                                                   const RenderOptions& options);
 
-// The frame every picture of a run shares: the bin 2000 px wide, from below
-// the floor to above the highest disc or tool vertex in any of the states,
-// with a band on top for the time, the legends and the scale bar.
-PixelMap picture_map(const BinSettings& bin, double highest_m);
+// The picture options of `options` for `run` (its displacement colour scale).
+PictureOptions picture_options(const RenderOptions& options, const SavedRun& run);
 
 // The displacement at the top of the colour scale: the 99th percentile of the
 // discs' displacements, rounded up to 1, 2 or 5 times a power of ten.

@@ -3,12 +3,14 @@
 // `soilbin render` re-creating the pictures of a real (short) run.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 
 #include <cairo.h>
 
+#include "pictures/montage.hpp"
 #include "pictures/render_results.hpp"
 #include "support/run_command.hpp"
 
@@ -178,6 +180,32 @@ TEST_CASE("a results folder without snapshots gets the final picture and the plo
     CHECK(written.size() == 5);  // final and 4 plots
     CHECK(fs::exists(dir / "pictures" / "final.png"));
     CHECK_FALSE(fs::exists(dir / "pictures" / "strip.png"));
+}
+
+TEST_CASE("a montage stacks the final pictures of several runs at half size, each under its label",
+          "[pictures][render]") {
+    const fs::path one = hand_made_results(), two = scratch / "hand-made-copy";
+    fs::remove_all(two);
+    fs::copy(one, two, fs::copy_options::recursive);
+    const fs::path written = write_montage(scratch / "montage", ImageFormat::png, {{one, "d_c = 0.005"}, {two, ""}},
+                                           RenderOptions{});
+    CHECK(written == scratch / "montage.png");
+    BinSettings bin;
+    bin.width_m = 0.10;
+    bin.depth_m = 0.05;
+    const PixelMap map = picture_map(bin, 0.01);
+    const Png montage(written);
+    CHECK(montage.width() == static_cast<int>(std::ceil(0.5 * map.width_px)));
+    const double panel = 46.0 + 0.5 * map.height_px;  // the label band, then the picture
+    CHECK(montage.height() == Approx(2.0 * panel + 16.0).margin(1.0));
+    // The intact bond of the second panel, at half scale below the first panel and the second label.
+    const Vec2 mid = 0.5 * map.to_px(0.5 * (kA + kB)) + Vec2{0.0, panel + 16.0 + 46.0};
+    CHECK(montage.darkest_near(mid) < 150);
+
+    const auto r = run_soilbin("montage " + (scratch / "m.png").string() + " " + one.string() + " " + two.string() +
+                               " --label only-one");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.output, Catch::Contains("1 labels for 2 results folders"));
 }
 
 TEST_CASE("a results folder that lacks a file is refused with its name", "[pictures][render]") {
