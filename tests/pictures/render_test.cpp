@@ -3,6 +3,7 @@
 // `soilbin render` re-creating the pictures of a real (short) run.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -171,6 +172,33 @@ TEST_CASE("colouring by failure mode draws the broken bond in its mode's colour"
     CHECK(along < 600);  // not background any more
     CHECK(fs::exists(dir / "pictures" / "final.svg"));
     CHECK(fs::exists(dir / "plots" / "tool_forces.svg"));
+}
+
+TEST_CASE("colouring by displacement tints the moved disc at the top of the scale, the others at its foot",
+          "[pictures][render]") {
+    const fs::path dir = hand_made_results();  // only the third disc moves, by 1 mm
+    RenderOptions options;
+    options.colour_displacement = true;
+    render_results(dir, options);
+    BinSettings bin;
+    bin.width_m = 0.10;
+    bin.depth_m = 0.05;
+    const PixelMap map = picture_map(bin, 0.01);
+    const Png after(dir / "pictures" / "final.png");
+    auto rgb = [&](Vec2 at_m) {
+        const Vec2 px = map.to_px(at_m);
+        const auto* data = cairo_image_surface_get_data(after.surface);
+        const int stride = cairo_image_surface_get_stride(after.surface);
+        const auto p = *reinterpret_cast<const std::uint32_t*>(data + static_cast<int>(px.y) * stride +
+                                                              4 * static_cast<int>(px.x));
+        return std::array<int, 3>{static_cast<int>((p >> 16) & 255), static_cast<int>((p >> 8) & 255),
+                                  static_cast<int>(p & 255)};
+    };
+    const auto moved = rgb(kC + Vec2{0.001, 0.0});      // its centre: no bond drawn there any more
+    const auto still = rgb(kA + Vec2{0.0, 0.003});      // inside the disc, off its bond
+    CHECK(moved[2] < moved[1] - 60);                    // yellow: the top of viridis
+    CHECK(still[1] < still[0]);                         // purple: its foot
+    CHECK(still[1] < still[2]);
 }
 
 TEST_CASE("a results folder without snapshots gets the final picture and the plots", "[pictures][render]") {
