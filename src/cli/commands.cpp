@@ -9,6 +9,8 @@
 
 #include "compare/compare_engines.hpp"
 #include "packing/packing.hpp"
+#include "pictures/montage.hpp"
+#include "pictures/render_results.hpp"
 #include "scenario/derived.hpp"
 #include "scenario/load_scenario.hpp"
 #include "simulation/run_simulation.hpp"
@@ -25,7 +27,28 @@ struct Arguments {
     std::string out_dir;
     int threads = 1;
     bool quiet = false;
+    bool no_pictures = false;
+    std::string results_dir;
+    pictures::RenderOptions render;
+    std::string montage_out;
+    std::vector<std::string> montage_dirs, montage_labels;
 };
+
+// The scenario as run, --set overrides applied, for the results' scenario.toml.
+std::string resolved_toml(const std::string& scenario, const std::vector<std::string>& overrides) {
+    std::ostringstream resolved;
+    resolved << "# " << scenario << " as run";
+    for (const std::string& o : overrides) resolved << ", --set " << o;
+    resolved << "\n" << resolved_scenario_table(scenario, overrides) << "\n";
+    return resolved.str();
+}
+
+// The pictures and plots of a results folder; prints where they went.
+void render_into(const std::filesystem::path& dir, const pictures::RenderOptions& options) {
+    const auto written = pictures::render_results(dir, options);
+    std::printf("pictures: %zu files in %s and %s\n", written.size(), (dir / "pictures").string().c_str(),
+                (dir / "plots").string().c_str());
+}
 
 int command_run(const Arguments& a) {
     const Scenario s = load_scenario(a.scenario, a.overrides);
@@ -34,11 +57,7 @@ int command_run(const Arguments& a) {
     options.out_dir = a.out_dir.empty() ? std::filesystem::path("results") / s.name : std::filesystem::path(a.out_dir);
     options.threads = a.threads;
     options.show_progress = !a.quiet;
-    std::ostringstream resolved;
-    resolved << "# " << s.source_file.string() << " as run";
-    for (const std::string& o : a.overrides) resolved << ", --set " << o;
-    resolved << "\n" << resolved_scenario_table(a.scenario, a.overrides) << "\n";
-    options.resolved_scenario_toml = resolved.str();
+    options.resolved_scenario_toml = resolved_toml(a.scenario, a.overrides);
     const nlohmann::json summary = run_simulation(s, options);
     std::printf("%s: %s engine, %zu elements, %lld steps, %.3f s simulated in %.2f s wall, %.3g particle-steps/s\n",
                 s.name.c_str(), a.engine.c_str(), summary["elements"].get<std::size_t>(),
@@ -50,6 +69,35 @@ int command_run(const Arguments& a) {
                 broken["tensile"].get<std::size_t>(), broken["shear_compression"].get<std::size_t>(),
                 broken["shear_tension"].get<std::size_t>());
     std::printf("results: %s\n", options.out_dir.string().c_str());
+    if (!a.no_pictures) render_into(options.out_dir, a.render);
+    return 0;
+}
+
+int command_montage(const Arguments& a) {
+    if (!a.montage_labels.empty() && a.montage_labels.size() != a.montage_dirs.size())
+        throw std::invalid_argument("montage: " + std::to_string(a.montage_labels.size()) + " labels for " +
+                                    std::to_string(a.montage_dirs.size()) + " results folders");
+    std::vector<pictures::MontagePanel> panels;
+    for (std::size_t k = 0; k < a.montage_dirs.size(); ++k) {
+        if (!std::filesystem::is_directory(a.montage_dirs[k]))
+            throw std::invalid_argument(a.montage_dirs[k] + ": no such results folder");
+        panels.push_back({a.montage_dirs[k], a.montage_labels.empty() ? std::string() : a.montage_labels[k]});
+    }
+    std::filesystem::path stem = a.montage_out;
+    if (stem.extension() == ".png" || stem.extension() == ".svg" || stem.extension() == ".pdf") stem.replace_extension();
+    if (stem.has_parent_path()) std::filesystem::create_directories(stem.parent_path());
+    std::vector<pictures::ImageFormat> formats{pictures::ImageFormat::png};
+    if (a.render.svg) formats.push_back(pictures::ImageFormat::svg);
+    if (a.render.pdf) formats.push_back(pictures::ImageFormat::pdf);
+    for (const pictures::ImageFormat format : formats)
+        std::printf("montage: %s\n", pictures::write_montage(stem, format, panels, a.render).string().c_str());
+    return 0;
+}
+
+int command_render(const Arguments& a) {
+    if (!std::filesystem::is_directory(a.results_dir))
+        throw std::invalid_argument(a.results_dir + ": no such results folder");
+    render_into(a.results_dir, a.render);
     return 0;
 }
 
@@ -63,6 +111,9 @@ int command_compare(const Arguments& a) {
                                         : std::filesystem::path(a.out_dir);
     options.threads = a.threads;
     options.show_progress = !a.quiet;
+    options.reference_scenario_toml = resolved_toml(a.scenario, a.overrides);
+    options.box2d_scenario_toml = resolved_toml(a.scenario, box2d_overrides);
+    options.pictures = !a.no_pictures;
     const CompareResult result = compare_engines(reference, box2d, options);
     for (const auto& m : result.report["metrics"])
         std::printf("%-40s reference %-12.6g box2d %-12.6g tolerance %-10.3g %s\n",
@@ -134,6 +185,21 @@ int soilbin_main(int argc, char** argv) {
     compare->add_option("--set-box2d", a.box2d_overrides, "override a key for the box2d run only");
     compare->add_option("--threads", a.threads, "worker threads")->check(CLI::PositiveNumber);
     compare->add_flag("--quiet", a.quiet, "no progress on stderr");
+    compare->add_flag("--no-pictures", a.no_pictures, "skip the two runs' pictures");
+    run->add_flag("--no-pictures", a.no_pictures, "skip the pictures and plots at the end");
+    CLI::App* render = app.add_subcommand("render", "redraw the pictures and plots of a results folder");
+    render->add_option("results", a.results_dir, "results folder of a run")->required();
+    CLI::App* montage = app.add_subcommand("montage", "the final pictures of several runs, labelled, in one picture");
+    montage->add_option("out", a.montage_out, "picture to write (.png; also .svg/.pdf with --svg/--pdf)")->required();
+    montage->add_option("results", a.montage_dirs, "results folders, in order")->required();
+    montage->add_option("--label", a.montage_labels, "one label per folder, in order (default: the folder names)");
+    for (CLI::App* sub : {run, render, montage}) {
+        sub->add_flag("--svg", a.render.svg, "also write the pictures and plots as SVG");
+        sub->add_flag("--pdf", a.render.pdf, "also write the pictures and plots as PDF");
+        sub->add_flag("--colour-modes", a.render.colour_modes, "draw broken bonds coloured by failure mode");
+        sub->add_flag("--colour-displacement", a.render.colour_displacement,
+                      "fill the discs coloured by their displacement since t = 0");
+    }
     CLI::App* info = app.add_subcommand("info", "validate a scenario and print its derived quantities");
     info->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
     info->add_option("--set", a.overrides, "override a key: --set run.dt_s=2e-5");
@@ -145,6 +211,8 @@ int soilbin_main(int argc, char** argv) {
     try {
         if (run->parsed()) return command_run(a);
         if (compare->parsed()) return command_compare(a);
+        if (render->parsed()) return command_render(a);
+        if (montage->parsed()) return command_montage(a);
         return command_info(a);
     } catch (const ScenarioError& e) {
         std::cerr << "soilbin: invalid scenario:\n" << e.what() << "\n";

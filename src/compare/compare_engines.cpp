@@ -7,6 +7,7 @@
 
 #include "compare/metrics.hpp"
 #include "observers/atomic_file.hpp"
+#include "pictures/render_results.hpp"
 #include "simulation/prepare_packing.hpp"
 #include "simulation/run_simulation.hpp"
 
@@ -15,7 +16,7 @@ namespace soilbin {
 namespace {
 
 std::string markdown_report(const Scenario& s, const std::vector<Metric>& metrics, bool pass,
-                            const nlohmann::json& ref, const nlohmann::json& b2d) {
+                            const nlohmann::json& ref, const nlohmann::json& b2d, bool pictures) {
     std::string md = "# soilbin compare: " + s.name + "\n\n";
     md += std::string("Verdict: **") + (pass ? "PASS" : "FAIL") + "**. Both engines ran the same bed (" +
           std::to_string(ref["elements"].get<long>()) + " discs, " + std::to_string(ref["bonds_initial"].get<long>()) +
@@ -35,6 +36,9 @@ std::string markdown_report(const Scenario& s, const std::vector<Metric>& metric
                   b2d["wall_time_s"].get<double>(), b2d["particle_steps_per_second"].get<double>());
     md += row;
     md += "Each engine's own results: `reference/` and `box2d/` beside this file.\n";
+    if (pictures)
+        md += "\n## The bonds at the end\n\n| reference | box2d |\n|---|---|\n"
+              "| ![reference](reference/pictures/final.png) | ![box2d](box2d/pictures/final.png) |\n";
     return md;
 }
 
@@ -54,6 +58,7 @@ CompareResult compare_engines(const Scenario& ref_s, const Scenario& b2d_s, cons
     run_options.threads = options.threads;
     run_options.show_progress = options.show_progress;
     run_options.out_dir = options.out_dir / "box2d";
+    run_options.resolved_scenario_toml = options.box2d_scenario_toml;
     World for_box2d = prepared.world;
     for_box2d.tools = tools_at_start(b2d_s);  // its own tool motions (the shapes made the packing)
     std::unique_ptr<Engine> box2d_engine =
@@ -61,6 +66,7 @@ CompareResult compare_engines(const Scenario& ref_s, const Scenario& b2d_s, cons
     const EngineRun b2d = run_prepared(b2d_s, std::move(box2d_engine), prepared.report, settle_wall_time_s,
                                        run_options, progress);
     run_options.out_dir = options.out_dir / "reference";
+    run_options.resolved_scenario_toml = options.reference_scenario_toml;
     const EngineRun ref = run_prepared(ref_s, make_engine("reference", ref_s, std::move(prepared.world)),
                                        prepared.report, settle_wall_time_s, run_options, progress);
 
@@ -74,8 +80,11 @@ CompareResult compare_engines(const Scenario& ref_s, const Scenario& b2d_s, cons
                      {"metrics", list},
                      {"reference", ref.summary},
                      {"box2d", b2d.summary}};
+    if (options.pictures)
+        for (const char* engine : {"reference", "box2d"}) pictures::render_results(options.out_dir / engine, {});
     write_file_atomically(options.out_dir / "compare.json", result.report.dump(2) + "\n");
-    write_file_atomically(options.out_dir / "compare.md", markdown_report(ref_s, metrics, result.pass, ref.summary, b2d.summary));
+    write_file_atomically(options.out_dir / "compare.md",
+                          markdown_report(ref_s, metrics, result.pass, ref.summary, b2d.summary, options.pictures));
     return result;
 }
 

@@ -19,6 +19,9 @@ struct CompareOptions {
     std::filesystem::path out_dir;   // gets reference/, box2d/, compare.json, compare.md
     int threads = 1;
     bool show_progress = true;
+    // Saved as each run's scenario.toml (needed to redraw its pictures).
+    std::string reference_scenario_toml, box2d_scenario_toml;
+    bool pictures = false;  // draw both runs and show them side by side in compare.md
 };
 
 struct CompareResult {
