@@ -167,24 +167,25 @@ int command_info(const Arguments& a) {
 
 }  // namespace
 
+// What `run` and `compare` both take.
+void add_run_options(CLI::App* command, Arguments& a, const std::string& default_out) {
+    command->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
+    command->add_option("--out", a.out_dir, "results folder (default " + default_out + ")");
+    command->add_option("--set", a.overrides, "override a key: --set run.duration_s=0.1");
+    command->add_option("--threads", a.threads, "worker threads")->check(CLI::PositiveNumber);
+    command->add_flag("--quiet", a.quiet, "no progress on stderr");
+}
+
 int soilbin_main(int argc, char** argv) {
     CLI::App app{"soilbin: 2D bonded-disc DEM of a vibrating subsoiler cracking cohesive soil"};
     app.require_subcommand(1);
     Arguments a;
     CLI::App* run = app.add_subcommand("run", "run a scenario and write its results");
-    run->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
+    add_run_options(run, a, "results/<scenario name>");
     run->add_option("--engine", a.engine, "reference (double-precision DEM kernel) or box2d (the Box2D hybrid)");
-    run->add_option("--out", a.out_dir, "results folder (default results/<scenario name>)");
-    run->add_option("--set", a.overrides, "override a key: --set run.duration_s=0.1");
-    run->add_option("--threads", a.threads, "worker threads")->check(CLI::PositiveNumber);
-    run->add_flag("--quiet", a.quiet, "no progress on stderr");
     CLI::App* compare = app.add_subcommand("compare", "run a scenario on both engines and compare (exit 1 if they differ)");
-    compare->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
-    compare->add_option("--out", a.out_dir, "results folder (default results/<scenario name>-compare)");
-    compare->add_option("--set", a.overrides, "override a key for both engines");
+    add_run_options(compare, a, "results/<scenario name>-compare");
     compare->add_option("--set-box2d", a.box2d_overrides, "override a key for the box2d run only");
-    compare->add_option("--threads", a.threads, "worker threads")->check(CLI::PositiveNumber);
-    compare->add_flag("--quiet", a.quiet, "no progress on stderr");
     compare->add_flag("--no-pictures", a.no_pictures, "skip the two runs' pictures");
     run->add_flag("--no-pictures", a.no_pictures, "skip the pictures and plots at the end");
     CLI::App* render = app.add_subcommand("render", "redraw the pictures and plots of a results folder");
