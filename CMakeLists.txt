@@ -84,6 +84,14 @@ target_link_libraries(soilbin_core PUBLIC box2d::box2d tomlplusplus::tomlplusplu
 add_executable(soilbin src/cli/main.cpp)
 target_link_libraries(soilbin PRIVATE soilbin_core)
 
+# `make bench` (Google Benchmark): built only on request, never by `make test`.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(soilbin_bench EXCLUDE_FROM_ALL tests/benchmarks/engine_bench.cpp)
+  target_link_libraries(soilbin_bench PRIVATE soilbin_core benchmark::benchmark)
+  target_compile_definitions(soilbin_bench PRIVATE SOILBIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
 if(SOILBIN_TESTS)
   enable_testing()
   find_package(Catch2 2 REQUIRED)

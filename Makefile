@@ -1,13 +1,14 @@
 # The two set-up commands of the README, for a fresh clone on Debian 12 (as root).
 #   make run   install dependencies, build Release, run the default paper scenario
 #   make test  install dependencies, build, run the test suite through ctest
+#   make bench the engines' speed on the paper scenario (Google Benchmark), not part of make test
 BUILD_DIR ?= build
 SCENARIO  ?= scenarios/paper/two-curved-shanks.toml
 JOBS      ?= $(shell nproc)
 DEBIAN_PACKAGES = build-essential cmake libbox2d-dev libeigen3-dev catch2 libfccp-dev \
                   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libcairo2-dev pkg-config libbenchmark-dev
 
-.PHONY: deps build run test clean
+.PHONY: deps build run test bench clean
 
 deps:
 	@missing=$$(for p in $(DEBIAN_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -26,6 +27,13 @@ run: build
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# Benchmarks (not part of make test): medians of 3 repetitions to bench/results.json.
+bench: build
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target soilbin_bench
+	mkdir -p bench
+	$(BUILD_DIR)/soilbin_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+	  --benchmark_out=bench/results.json --benchmark_out_format=json
 
 clean:
 	rm -rf $(BUILD_DIR)
