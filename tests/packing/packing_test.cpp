@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "packing/packing.hpp"
+#include "simulation/prepare_packing.hpp"
 #include "geometry/rigid_surfaces.hpp"
 #include "support/paper_soil.hpp"
 
@@ -78,4 +79,25 @@ TEST_CASE("a packing file is read, and a radius of no element type is refused wi
     s.packing.file = dir / "bad.csv";
     std::ofstream(s.packing.file) << "x_m,y_m,r_m\n0.0,0.0,0.0035\n0.01,0.0,0.005\n";
     CHECK_THROWS_WITH(file_packing(s), Catch::Contains("bad.csv:3") && Catch::Contains("r_m"));
+}
+
+TEST_CASE("a lattice finer than its discs is relaxed before gravity acts", "[packing][settle]") {
+    // 7.5 mm spacing: two 8 mm neighbours overlap by 0.5 mm (450 N at k_np).
+    Scenario s = lattice_scenario();
+    s.packing.spacing_m = 0.0075;
+    s.packing.fractions = {0.5, 0.5};
+    s.packing.settle_s = 0.1;
+    s.packing.settle_damping_per_s = 20.0;
+    s.packing.fill_height_m = 0.08;
+    Progress quiet(false);
+    const PreparedPacking prepared = prepare_packing(s, quiet);
+    CHECK(prepared.report.initial_max_overlap_m == Approx(0.0005).margin(1e-9));
+    CHECK(prepared.report.relax_steps > 0);
+    // Nothing was shot out: every disc is still in the bin, below the surface.
+    const Discs& d = prepared.world.discs;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+        CHECK(std::fabs(d.x_m[k]) <= 0.1);
+        CHECK(d.y_m[k] + d.r_m[k] <= 1e-9);
+    }
+    CHECK(prepared.report.ke_per_disc_at_bonding_J < 1e-5);
 }
