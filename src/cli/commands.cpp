@@ -165,8 +165,6 @@ int command_info(const Arguments& a) {
     return 0;
 }
 
-}  // namespace
-
 // What `run` and `compare` both take.
 void add_run_options(CLI::App* command, Arguments& a, const std::string& default_out) {
     command->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
@@ -175,6 +173,8 @@ void add_run_options(CLI::App* command, Arguments& a, const std::string& default
     command->add_option("--threads", a.threads, "worker threads")->check(CLI::PositiveNumber);
     command->add_flag("--quiet", a.quiet, "no progress on stderr");
 }
+
+}  // namespace
 
 int soilbin_main(int argc, char** argv) {
     CLI::App app{"soilbin: 2D bonded-disc DEM of a vibrating subsoiler cracking cohesive soil"};
