@@ -133,7 +133,7 @@ int command_info(const Arguments& a) {
     std::printf("bin               %.3f m wide x %.3f m deep\n", s.bin.width_m, s.bin.depth_m);
     std::printf("elements          %zu %s\n", discs.size(),
                 s.packing.kind == PackingKind::file ? "from the packing file"
-                                                    : "before settling (settling trims the bed above y = 0)");
+                                                    : "before settling (settling trims the bed above y = 0, and the tools are cut in)");
     for (std::size_t t = 0; t < s.packing.diameters_m.size(); ++t) {
         const double r = 0.5 * s.packing.diameters_m[t], m = s.packing.masses_kg[t];
         std::printf("element type %zu    d = %.4f m, m = %.4f kg, I = m r^2/2 = %.3e kg m^2%s\n", t, 2 * r, m,
