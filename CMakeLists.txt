@@ -21,6 +21,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -71,6 +72,14 @@ add_library(soilbin_core STATIC
   src/pictures/saved_run.cpp
   src/pictures/render_results.cpp
   src/pictures/montage.cpp
+  src/metrics/metrics_input.cpp
+  src/metrics/cell_grid.cpp
+  src/metrics/failure_zone.cpp
+  src/metrics/plane_angle.cpp
+  src/metrics/surface_heave.cpp
+  src/metrics/loosening.cpp
+  src/metrics/tool_power.cpp
+  src/metrics/failure_metrics.cpp
   src/cli/commands.cpp
 )
 # libfccp's header trips a GCC 12 warning about its own strncpy.
@@ -79,7 +88,7 @@ set_source_files_properties(src/packing/file_packing.cpp src/pictures/results_fi
                             PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
 target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(soilbin_core PUBLIC box2d::box2d tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-                      CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::CAIRO)
+                      CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::CAIRO Eigen3::Eigen)
 
 add_executable(soilbin src/cli/main.cpp)
 target_link_libraries(soilbin PRIVATE soilbin_core)
@@ -108,6 +117,12 @@ if(SOILBIN_TESTS)
     tests/pictures/plot_test.cpp
     tests/pictures/surface_profile_test.cpp
     tests/pictures/render_test.cpp
+    tests/metrics/failure_zone_test.cpp
+    tests/metrics/plane_angle_test.cpp
+    tests/metrics/surface_heave_test.cpp
+    tests/metrics/loosening_test.cpp
+    tests/metrics/undisturbed_test.cpp
+    tests/metrics/tool_power_test.cpp
   )
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)
