@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "engines/engine.hpp"
+#include "metrics/failure_metrics.hpp"
 #include "observers/atomic_file.hpp"
 #include "observers/final_state_csv.hpp"
 #include "observers/progress.hpp"
@@ -40,6 +41,7 @@ nlohmann::json run_simulation(const Scenario& s, const RunOptions& options) {
 EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const PackingReport& packing,
                        double settle_wall_time_s, const RunOptions& options, Progress& progress) {
     const std::string particles_initial = particles_csv(engine->world().discs);
+    const pictures::DiscPositions bed_at_bonding = metrics::disc_positions(engine->world().discs);
     RunTiming timing;
     timing.threads = options.threads;
     timing.settle_wall_time_s = settle_wall_time_s;
@@ -62,6 +64,7 @@ EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const 
     timing.wall_time_s = seconds_since(run_start);
 
     run.summary = summary_json(s, *engine, packing, timeseries, timing);
+    run.summary["metrics"] = metrics::failure_metrics(metrics::metrics_input(s, bed_at_bonding, engine->world()));
     std::filesystem::create_directories(options.out_dir);
     const auto& out = options.out_dir;
     if (!options.resolved_scenario_toml.empty()) write_file_atomically(out / "scenario.toml", options.resolved_scenario_toml);
