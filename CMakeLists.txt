@@ -123,6 +123,7 @@ if(SOILBIN_TESTS)
     tests/metrics/loosening_test.cpp
     tests/metrics/undisturbed_test.cpp
     tests/metrics/tool_power_test.cpp
+    tests/metrics/metrics_input_test.cpp
   )
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)
