@@ -66,7 +66,7 @@ TEST_CASE("a run writes whole results, and the same seed gives the same bonds by
 
     const auto summary = nlohmann::json::parse(read_text((a / "summary.json").string()));
     for (const char* key : {"scenario", "engine", "elements", "bonds_initial", "bonds_intact", "bonds_broken", "steps",
-                            "simulated_time_s", "wall_time_s", "particle_steps_per_second", "tools"})
+                            "simulated_time_s", "wall_time_s", "particle_steps_per_second", "tools", "metrics"})
         CHECK(summary.contains(key));
     CHECK(summary["steps"] == 1250);  // 0.05 s / 4e-5 s
     const auto& broken = summary["bonds_broken"];
