@@ -46,9 +46,8 @@ Box2dEngine::Box2dEngine(const Scenario& scenario, World world, const UnitScale&
       dt_s_(scenario.run.dt_s),
       loads_(scenario.contact.damping == DampingScheme::implicit_per_disc),
       listener_(std::make_unique<Listener>()) {
-    for (const Tool& tool : world_.tools) tool_law_.push_back(rigid_law(scenario, tool.settings.friction_deg));
-    for (Tool& tool : world_.tools)
-        tool.velocity_m_per_s = motion_velocity_m_per_s(tool.settings.motion, world_.time_s, dt_s_);
+    tool_law_ = tool_laws(scenario, world_.tools);
+    start_tool_velocities(world_, dt_s_);
 
     const std::size_t n = world_.discs.size();
     bonds_of_disc_.assign(n, {});

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "motion/motion.hpp"
+#include "scenario/derived.hpp"
 
 namespace soilbin {
 
@@ -86,6 +87,17 @@ void DiscLoads::add_tool_contact(const bonds::LawParams& law, Discs& d, std::siz
 bonds::VelocityIncrement DiscLoads::increment(const Discs& d, std::size_t k, double dt_s) const {
     return bonds::implicit_increment(d.m_kg[k], d.inertia_kgm2[k], damping_[k], d.fx_N[k], d.fy_N[k], d.torque_Nm[k],
                                      dt_s);
+}
+
+std::vector<bonds::LawParams> tool_laws(const Scenario& scenario, const std::vector<Tool>& tools) {
+    std::vector<bonds::LawParams> laws;
+    for (const Tool& tool : tools) laws.push_back(rigid_law(scenario, tool.settings.friction_deg));
+    return laws;
+}
+
+void start_tool_velocities(World& world, double dt_s) {
+    for (Tool& tool : world.tools)
+        tool.velocity_m_per_s = motion_velocity_m_per_s(tool.settings.motion, world.time_s, dt_s);
 }
 
 void clear_tool_loads(World& world) {

@@ -44,6 +44,12 @@ private:
     std::vector<bonds::DampingMatrix> damping_;
 };
 
+// The law between a disc and each tool (the tool's friction, no cohesion).
+std::vector<bonds::LawParams> tool_laws(const Scenario& scenario, const std::vector<Tool>& tools);
+
+// Gives each tool the velocity of the step that starts at world.time_s.
+void start_tool_velocities(World& world, double dt_s);
+
 // Clears each tool's force and moment before a step's contacts are added.
 void clear_tool_loads(World& world);
 

@@ -33,8 +33,7 @@ ReferenceEngine::ReferenceEngine(const Scenario& scenario, World world)
     const std::size_t n = world_.discs.size();
     wall_es_.assign(kWallCount, std::vector<double>(n, 0.0));
     tool_es_.assign(world_.tools.size(), std::vector<double>(n, 0.0));
-    for (Tool& tool : world_.tools)
-        tool.velocity_m_per_s = motion_velocity_m_per_s(tool.settings.motion, world_.time_s, dt_s_);
+    start_tool_velocities(world_, dt_s_);
     list_.update(world_.discs, true);
     link_bonds_to_pairs();
 }
@@ -48,8 +47,7 @@ void ReferenceEngine::set_uniform_friction_deg(double friction_deg) {
 void ReferenceEngine::restore_friction() {
     soil_ = soil_law(scenario_);
     wall_ = rigid_law(scenario_, scenario_.bin.wall_friction_deg);
-    tool_law_.clear();
-    for (const Tool& tool : world_.tools) tool_law_.push_back(rigid_law(scenario_, tool.settings.friction_deg));
+    tool_law_ = tool_laws(scenario_, world_.tools);
 }
 
 void ReferenceEngine::link_bonds_to_pairs() {
