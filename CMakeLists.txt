@@ -47,6 +47,7 @@ add_library(soilbin_core STATIC
   src/packing/rows_packing.cpp
   src/state/world.cpp
   src/engines/reference/neighbour_list.cpp
+  src/engines/reference/rigid_neighbours.cpp
   src/geometry/rigid_surfaces.cpp
   src/engines/reference/reference_engine.cpp
   src/engines/make_engine.cpp

@@ -160,6 +160,7 @@ void Box2dEngine::step() {
     loads_.add_body_loads(world_.discs, scenario_.run.gravity_m_per_s2, scenario_.run.global_damping_per_s);
     add_bond_loads();
     add_contact_loads();
+    loads_.publish(world_.discs);
     apply_loads();
     bond_layer_time_s_ += seconds_since(layer_start);
 

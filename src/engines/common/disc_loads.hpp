@@ -14,38 +14,134 @@
 
 namespace soilbin {
 
+// One disc's running load during a step: net force, torque, and the matrix of
+// its own dashpot terms (used by the implicit scheme).
+struct LoadSum {
+    double fx_N = 0.0, fy_N = 0.0, torque_Nm = 0.0;
+    bonds::DampingMatrix damping;
+};
+
+// Gravity (in -y) and, while settling, viscous damping to ground at gamma_per_s.
+inline void add_body_load(LoadSum& s, double m_kg, double inertia_kgm2, Vec2 v_m_per_s, double w_rad_per_s,
+                          double gravity_m_per_s2, double gamma_per_s) {
+    s.fy_N -= m_kg * gravity_m_per_s2;
+    if (gamma_per_s > 0.0) {
+        const double c = gamma_per_s * m_kg;
+        s.fx_N -= c * v_m_per_s.x;
+        s.fy_N -= c * v_m_per_s.y;
+        s.torque_Nm -= gamma_per_s * inertia_kgm2 * w_rad_per_s;
+        s.damping.xx += c;
+        s.damping.yy += c;
+        s.damping.ww += gamma_per_s * inertia_kgm2;
+    }
+}
+
+// One contact's share of a disc's load; lever_m is +r for disc i of a pair and
+// -r for disc j (bonds/implicit_damping.hpp).
+inline void add_contact_load(LoadSum& s, bool implicit, Vec2 n, double cn_Ns_per_m, double cs_Ns_per_m,
+                             Vec2 force_N, double torque_Nm, double lever_m) {
+    s.fx_N += force_N.x;
+    s.fy_N += force_N.y;
+    s.torque_Nm += torque_Nm;
+    if (implicit) {
+        bonds::add_normal_dashpot(s.damping, n, cn_Ns_per_m);
+        bonds::add_tangential_dashpot(s.damping, perp(n), lever_m, cs_Ns_per_m);
+    }
+}
+
+// What the law gives for one contact: its frame, the scalar forces, and the load on body i.
+struct ContactOutcome {
+    bonds::ContactFrame frame;
+    bonds::PairForce force;
+    bonds::PairLoad load;
+    bool touching = false;  // overlap > 0
+};
+
+// Disc i against disc j, bonded (intact) or not; `intact` turns false and
+// force.failed names the mode on the step the bond breaks. Empty when the
+// pair is apart and unbonded (its history is then cleared).
+inline bool evaluate_disc_pair(const bonds::LawParams& law, const Discs& d, std::int32_t i, std::int32_t j,
+                               bool& intact, double& es_N, double dt_s, ContactOutcome& out) {
+    const double dx = d.x_m[j] - d.x_m[i], dy = d.y_m[j] - d.y_m[i];
+    const double dist_sq = dx * dx + dy * dy;
+    const double sum_r = d.r_m[i] + d.r_m[j];
+    if (!intact && dist_sq >= sum_r * sum_r) {
+        es_N = 0.0;  // apart and unbonded: no force, no history
+        return false;
+    }
+    const bonds::PairKinematics kin =
+        bonds::disc_disc_kinematics(d.position(i), d.position(j), d.velocity(i), d.velocity(j), d.w_rad_per_s[i],
+                                    d.w_rad_per_s[j], d.r_m[i], d.r_m[j], std::sqrt(dist_sq), out.frame);
+    out.force = bonds::pair_force(law, kin, dt_s, es_N, intact);
+    out.load = bonds::pair_load(out.frame, out.force, d.r_m[i], d.r_m[j]);
+    out.touching = kin.delta_m > 0.0;
+    return true;
+}
+
+// Disc k (velocity v, spin w, radius r) against a rigid surface moving at v_body (eqs. 2, 4, 10).
+inline ContactOutcome evaluate_rigid_contact(const bonds::LawParams& law, Vec2 v_m_per_s, double w_rad_per_s,
+                                             double r_m, const SurfaceContact& surface, Vec2 v_body_m_per_s,
+                                             double& es_N, double dt_s) {
+    ContactOutcome out;
+    const bonds::PairKinematics kin = bonds::disc_rigid_kinematics(surface.n, v_m_per_s, w_rad_per_s, r_m,
+                                                                   surface.gap_m, v_body_m_per_s, out.frame);
+    out.force = bonds::frictional_contact(law, kin, dt_s, es_N);
+    out.load = bonds::pair_load(out.frame, out.force, r_m, 0.0);
+    out.touching = kin.delta_m > 0.0;
+    return out;
+}
+
+// The reaction of a disc-tool contact on the tool: its force and its moment
+// about the tool's nominal origin shifted by offset_m (it acts at the contact point).
+struct ToolReaction {
+    Vec2 force_N{};
+    double moment_Nm = 0.0;
+};
+inline ToolReaction tool_reaction(Vec2 disc_centre_m, double r_m, const SurfaceContact& surface,
+                                  const bonds::PairLoad& load_on_disc, Vec2 tool_offset_m) {
+    const Vec2 on_tool = -1.0 * load_on_disc.force_on_i_N;
+    const Vec2 contact_point = disc_centre_m + r_m * surface.n;
+    return {on_tool, cross(contact_point - tool_offset_m, on_tool)};
+}
+
 class DiscLoads {
 public:
     explicit DiscLoads(bool implicit_damping) : implicit_(implicit_damping) {}
 
-    // Zeroes the discs' force and torque (kept in Discs for observers) and the dashpots.
-    void begin_step(Discs& discs);
+    // Zeroes every disc's load sum for a new step.
+    void begin_step(const Discs& discs);
     // Gravity (in -y) and, while settling, viscous damping to ground.
-    void add_body_loads(Discs& discs, double gravity_m_per_s2, double global_damping_per_s);
+    void add_body_loads(const Discs& discs, double gravity_m_per_s2, double global_damping_per_s);
 
     // Disc i against disc j (bonded or not). Records a failure in `bonds` at
     // time_s. Returns true if the pair overlaps.
-    bool add_disc_pair(const bonds::LawParams& law, Discs& discs, bonds::BondTable& bonds, std::int32_t i,
+    bool add_disc_pair(const bonds::LawParams& law, const Discs& discs, bonds::BondTable& bonds, std::int32_t i,
                        std::int32_t j, std::int32_t bond, double& es_N, double time_s, double dt_s);
     // Disc k against a rigid surface moving at v_body; returns the load on the disc.
-    bonds::PairLoad add_rigid(const bonds::LawParams& law, Discs& discs, std::size_t k, const SurfaceContact& surface,
+    bonds::PairLoad add_rigid(const bonds::LawParams& law, const Discs& discs, std::size_t k, const SurfaceContact& surface,
                               Vec2 v_body_m_per_s, double& es_N, double dt_s);
     // Disc k against tool `tool`: adds the reaction to the tool's force and moment.
-    void add_tool_contact(const bonds::LawParams& law, Discs& discs, std::size_t k, Tool& tool,
+    void add_tool_contact(const bonds::LawParams& law, const Discs& discs, std::size_t k, Tool& tool,
                           const SurfaceContact& surface, double& es_N, double dt_s);
 
+    // Copies the step's net force and torque into Discs, for observers.
+    void publish(Discs& discs) const;
     bonds::VelocityIncrement increment(const Discs& discs, std::size_t k, double dt_s) const;
 
 private:
-    void add(Discs& d, std::size_t k, const bonds::ContactFrame& frame, const bonds::PairForce& f, Vec2 force_N,
-             double torque_Nm, double lever_m);
+    void add(std::size_t k, const ContactOutcome& c, Vec2 force_N, double torque_Nm, double lever_m);
 
     bool implicit_;
-    std::vector<bonds::DampingMatrix> damping_;
+    std::vector<LoadSum> sums_;
 };
 
 // The law between a disc and each tool (the tool's friction, no cohesion).
 std::vector<bonds::LawParams> tool_laws(const Scenario& scenario, const std::vector<Tool>& tools);
+
+// The velocity increment of disc k over dt_s from its load (bonds/implicit_damping.hpp).
+inline bonds::VelocityIncrement velocity_increment(const Discs& d, std::size_t k, const LoadSum& s, double dt_s) {
+    return bonds::implicit_increment(d.m_kg[k], d.inertia_kgm2[k], s.damping, s.fx_N, s.fy_N, s.torque_Nm, dt_s);
+}
 
 // Gives each tool the velocity of the step that starts at world.time_s.
 void start_tool_velocities(World& world, double dt_s);

@@ -30,6 +30,7 @@ void NeighbourList::rebuild(const Discs& d) {
     scratch_.clear();
     if (n == 0) {
         pairs_.swap(scratch_);
+        build_incidence(0);
         return;
     }
 
@@ -92,6 +93,33 @@ void NeighbourList::rebuild(const Discs& d) {
         }
     }
     pairs_.swap(scratch_);
+    build_incidence(n);
+}
+
+void NeighbourList::build_incidence(std::size_t n) {
+    // Counting sort: for each disc, first the pairs where it is j (in
+    // ascending i, as the pair list is sorted by i), then those where it is i.
+    incidence_start_.assign(n + 1, 0);
+    std::vector<std::int32_t>& as_j = fill_;
+    as_j.assign(n, 0);
+    for (const PairEntry& p : pairs_) {
+        ++incidence_start_[p.i + 1];
+        ++incidence_start_[p.j + 1];
+        ++as_j[p.j];
+    }
+    for (std::size_t k = 1; k <= n; ++k) incidence_start_[k] += incidence_start_[k - 1];
+    incidence_.resize(2 * pairs_.size());
+    // as_j becomes the next free slot for k's "as j" entries; the "as i" ones follow them.
+    std::vector<std::int32_t> next_as_i(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        next_as_i[k] = incidence_start_[k] + as_j[k];
+        as_j[k] = incidence_start_[k];
+    }
+    for (std::size_t p = 0; p < pairs_.size(); ++p) {
+        const auto e = static_cast<std::int32_t>(p << 1);
+        incidence_[as_j[pairs_[p].j]++] = e | 1;
+        incidence_[next_as_i[pairs_[p].i]++] = e;
+    }
 }
 
 }  // namespace soilbin::reference

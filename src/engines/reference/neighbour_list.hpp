@@ -4,6 +4,7 @@
 // has moved more than half the skin since the last build. Each entry carries
 // the pair's history (tangential spring, bond index) across rebuilds.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "state/world.hpp"
@@ -21,23 +22,31 @@ public:
     explicit NeighbourList(double skin_m) : skin_m_(skin_m) {}
 
     // Forgets every pair and its history (after discs were added or removed).
-    void reset() { pairs_.clear(); x_at_build_.clear(); }
+    void reset() { pairs_.clear(); x_at_build_.clear(); incidence_start_.clear(); }
     // Rebuilds if needed (or always when forced); returns true if it rebuilt.
     bool update(const Discs& discs, bool force = false);
 
     std::vector<PairEntry>& pairs() { return pairs_; }
+    // The pairs of disc k, in ascending order of the other disc (the order in
+    // which a loop over the sorted pair list reaches k): entry e names pair
+    // e >> 1, with k as its second disc j when e & 1.
+    std::span<const std::int32_t> pairs_of(std::size_t k) const {
+        return {incidence_.data() + incidence_start_[k], incidence_.data() + incidence_start_[k + 1]};
+    }
     const std::vector<PairEntry>& pairs() const { return pairs_; }
     double skin_m() const { return skin_m_; }
     std::int64_t builds() const { return builds_; }
 
 private:
     void rebuild(const Discs& discs);
+    void build_incidence(std::size_t disc_count);
     bool moved_too_far(const Discs& discs) const;
 
     double skin_m_;
     std::vector<PairEntry> pairs_, scratch_;
     std::vector<double> x_at_build_, y_at_build_;
     std::vector<std::int32_t> cell_start_, cell_discs_, candidates_;
+    std::vector<std::int32_t> incidence_start_, incidence_, fill_;
     std::int64_t builds_ = 0;
 };
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "geometry/rigid_surfaces.hpp"
 #include "motion/motion.hpp"
 #include "scenario/derived.hpp"
@@ -28,13 +30,13 @@ ReferenceEngine::ReferenceEngine(const Scenario& scenario, World world)
       global_damping_per_s_(scenario.run.global_damping_per_s),
       implicit_damping_(scenario.contact.damping == DampingScheme::implicit_per_disc),
       list_(skin_for(world_.discs)),
-      loads_(implicit_damping_) {
+      rigid_(skin_for(world_.discs)) {
     restore_friction();
     const std::size_t n = world_.discs.size();
     wall_es_.assign(kWallCount, std::vector<double>(n, 0.0));
     tool_es_.assign(world_.tools.size(), std::vector<double>(n, 0.0));
     start_tool_velocities(world_, dt_s_);
-    list_.update(world_.discs, true);
+    update_neighbours(true);
     link_bonds_to_pairs();
 }
 
@@ -62,81 +64,162 @@ void ReferenceEngine::link_bonds_to_pairs() {
     }
 }
 
+void ReferenceEngine::update_neighbours(bool force) {
+    const Discs& d = world_.discs;
+    if (list_.update(d, force)) {
+        results_.resize(list_.pairs().size());
+        rigid_.rebuild(scenario_.bin, d, world_.tools, wall_es_, tool_es_);
+    } else if (rigid_.tools_moved_too_far(world_.tools)) {
+        rigid_.rebuild_tools(d, world_.tools, tool_es_);
+    }
+    tool_shares_.resize(world_.tools.size());
+    for (std::size_t t = 0; t < world_.tools.size(); ++t) tool_shares_[t].resize(rigid_.tool_discs(t).size());
+}
+
 void ReferenceEngine::step() {
-    list_.update(world_.discs);
-    loads_.begin_step(world_.discs);
+    update_neighbours();
     clear_tool_loads(world_);
-    loads_.add_body_loads(world_.discs, gravity_m_per_s2_, global_damping_per_s_);
-    add_pair_loads();
-    add_wall_loads();
-    add_tool_loads();
-    integrate();
+    const Discs& d = world_.discs;
+    const double r_max_m = d.size() ? *std::max_element(d.r_m.begin(), d.r_m.end()) : 0.0;
+    std::vector<Box> tool_boxes;
+    for (const Tool& tool : world_.tools) tool_boxes.push_back(tool_box(tool));
+    tallies_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+
+#pragma omp parallel
+    {
+        evaluate_pairs();
+#pragma omp single
+        record_failures();
+        const auto n = static_cast<std::int64_t>(d.size());
+#pragma omp for schedule(static)
+        for (std::int64_t k = 0; k < n; ++k) load_and_move_disc(static_cast<std::size_t>(k), tool_boxes, r_max_m);
+    }
+    sum_tool_loads();
     advance_tools_and_clock(world_, dt_s_, tools_frozen_);
 }
 
-void ReferenceEngine::add_pair_loads() {
-    std::size_t touching = 0;
-    for (PairEntry& pair : list_.pairs())
-        if (loads_.add_disc_pair(soil_, world_.discs, world_.bonds, pair.i, pair.j, pair.bond, pair.es_N,
-                                 world_.time_s, dt_s_))
-            ++touching;
-    world_.touching_pairs = touching;
-}
-
-void ReferenceEngine::add_wall_loads() {
-    Discs& d = world_.discs;
-    for (std::size_t k = 0; k < d.size(); ++k) {
-        const auto walls = wall_surfaces(scenario_.bin, d.position(k));
-        for (int w = 0; w < kWallCount; ++w) {
-            double& es = wall_es_[w][k];
-            if (walls[w].gap_m >= d.r_m[k]) es = 0.0;
-            else loads_.add_rigid(wall_, d, k, walls[w], Vec2{}, es, dt_s_);
+// Phase 1: the law for every listed pair (eqs. 1-10), each pair writing only
+// its own history and result. Called inside the step's parallel region.
+void ReferenceEngine::evaluate_pairs() {
+    const Discs& d = world_.discs;
+    std::vector<PairEntry>& pairs = list_.pairs();
+    const auto n_pairs = static_cast<std::int64_t>(pairs.size());
+    ThreadTally& tally = tallies_[static_cast<std::size_t>(omp_get_thread_num())];
+    tally.failures.clear();
+    tally.touching_pairs = 0;
+#pragma omp for schedule(static)
+    for (std::int64_t p = 0; p < n_pairs; ++p) {
+        PairEntry& pair = pairs[p];
+        PairResult& r = results_[p];
+        bool intact = pair.bond >= 0 && world_.bonds.intact(pair.bond);
+        ContactOutcome c;
+        if (!evaluate_disc_pair(soil_, d, pair.i, pair.j, intact, pair.es_N, dt_s_, c)) {
+            r.active = 0;
+            continue;
         }
+        if (c.force.failed != bonds::FailureMode::none) tally.failures.emplace_back(pair.bond, c.force.failed);
+        r = {c.load.force_on_i_N.x, c.load.force_on_i_N.y, c.force.fs_N, c.frame.n.x, c.frame.n.y,
+             c.force.cn_Ns_per_m, c.force.cs_Ns_per_m, 1};
+        if (c.touching) ++tally.touching_pairs;
     }
 }
 
-void ReferenceEngine::add_tool_loads() {
+// Failures are recorded once the pair loop is over, so that no thread reads a
+// bond's state while another writes it; their order does not matter (counts
+// and the first failure time of one step).
+void ReferenceEngine::record_failures() {
+    world_.touching_pairs = 0;
+    for (const ThreadTally& tally : tallies_) {
+        world_.touching_pairs += tally.touching_pairs;
+        for (const auto& [bond, mode] : tally.failures) world_.bonds.record_failure(bond, mode, world_.time_s);
+    }
+}
+
+// Phase 2 for disc k: its load in the serial order (body, pairs by the other
+// disc's index, walls, tools), then the semi-implicit update.
+void ReferenceEngine::load_and_move_disc(std::size_t k, const std::vector<Box>& tool_boxes, double r_max_m) {
     Discs& d = world_.discs;
-    if (d.size() == 0) return;
-    const double r_max = *std::max_element(d.r_m.begin(), d.r_m.end());
+    const double r = d.r_m[k];
+    LoadSum sum;
+    add_body_load(sum, d.m_kg[k], d.inertia_kgm2[k], d.velocity(k), d.w_rad_per_s[k], gravity_m_per_s2_,
+                  global_damping_per_s_);
+    for (const std::int32_t e : list_.pairs_of(k)) {
+        const PairResult& p = results_[static_cast<std::size_t>(e >> 1)];
+        if (!p.active) continue;
+        const Vec2 on_i{p.fx_on_i_N, p.fy_on_i_N};
+        if (e & 1)
+            add_contact_load(sum, implicit_damping_, {p.nx, p.ny}, p.cn_Ns_per_m, p.cs_Ns_per_m, -1.0 * on_i,
+                             r * p.fs_N, -r);
+        else
+            add_contact_load(sum, implicit_damping_, {p.nx, p.ny}, p.cn_Ns_per_m, p.cs_Ns_per_m, on_i, r * p.fs_N, r);
+    }
+    if (rigid_.near_wall(k)) {
+        const auto walls = wall_surfaces(scenario_.bin, d.position(k));
+        for (int w = 0; w < kWallCount; ++w) {
+            double& es = wall_es_[w][k];
+            if (walls[w].gap_m >= r) {
+                es = 0.0;
+                continue;
+            }
+            const ContactOutcome c =
+                evaluate_rigid_contact(wall_, d.velocity(k), d.w_rad_per_s[k], r, walls[w], Vec2{}, es, dt_s_);
+            add_contact_load(sum, implicit_damping_, c.frame.n, c.force.cn_Ns_per_m, c.force.cs_Ns_per_m,
+                             c.load.force_on_i_N, c.load.torque_i_Nm, r);
+        }
+    }
+    for (std::size_t t = 0; t < world_.tools.size(); ++t) {
+        const std::int32_t slot = rigid_.tool_slot(t, k);
+        if (slot < 0) continue;
+        ToolShare& share = tool_shares_[t][static_cast<std::size_t>(slot)];
+        share.touching = 0;
+        const Tool& tool = world_.tools[t];
+        const Vec2 c = d.position(k);
+        const std::optional<SurfaceContact> s =
+            tool_boxes[t].near(c, r_max_m) ? tool_surface(tool, c, r) : std::nullopt;
+        if (!s) {
+            tool_es_[t][k] = 0.0;
+            continue;
+        }
+        const ContactOutcome o = evaluate_rigid_contact(tool_law_[t], d.velocity(k), d.w_rad_per_s[k], r, *s,
+                                                        tool.velocity_m_per_s, tool_es_[t][k], dt_s_);
+        add_contact_load(sum, implicit_damping_, o.frame.n, o.force.cn_Ns_per_m, o.force.cs_Ns_per_m,
+                         o.load.force_on_i_N, o.load.torque_i_Nm, r);
+        share = {tool_reaction(c, r, *s, o.load, tool.offset_m), 1};
+    }
+
+    d.fx_N[k] = sum.fx_N;
+    d.fy_N[k] = sum.fy_N;
+    d.torque_Nm[k] = sum.torque_Nm;
+    const double dt = dt_s_;
+    if (!d.prescribed[k]) {
+        const bonds::VelocityIncrement du = velocity_increment(d, k, sum, dt);
+        d.vx_m_per_s[k] += du.dvx_m_per_s;
+        d.vy_m_per_s[k] += du.dvy_m_per_s;
+        d.w_rad_per_s[k] += du.dw_rad_per_s;
+    }
+    d.x_m[k] += dt * d.vx_m_per_s[k];
+    d.y_m[k] += dt * d.vy_m_per_s[k];
+    d.angle_rad[k] += dt * d.w_rad_per_s[k];
+}
+
+// The tools' loads, summed over their discs in ascending order, whatever the threads.
+void ReferenceEngine::sum_tool_loads() {
     std::size_t contacts = 0;
     for (std::size_t t = 0; t < world_.tools.size(); ++t) {
         Tool& tool = world_.tools[t];
-        const Box box = tool_box(tool);
-        std::vector<double>& history = tool_es_[t];
-        for (std::size_t k = 0; k < d.size(); ++k) {
-            const Vec2 c = d.position(k);
-            const std::optional<SurfaceContact> s = box.near(c, r_max) ? tool_surface(tool, c, d.r_m[k]) : std::nullopt;
-            if (!s) {
-                history[k] = 0.0;
-                continue;
-            }
+        for (const ToolShare& share : tool_shares_[t]) {
+            if (!share.touching) continue;
             ++contacts;
-            loads_.add_tool_contact(tool_law_[t], d, k, tool, *s, history[k], dt_s_);
+            tool.force_N += share.reaction.force_N;
+            tool.moment_Nm += share.reaction.moment_Nm;
         }
     }
     world_.tool_contacts = contacts;
 }
 
-void ReferenceEngine::integrate() {
-    Discs& d = world_.discs;
-    const double dt = dt_s_;
-    for (std::size_t k = 0; k < d.size(); ++k) {
-        if (!d.prescribed[k]) {
-            const bonds::VelocityIncrement du = loads_.increment(d, k, dt);
-            d.vx_m_per_s[k] += du.dvx_m_per_s;
-            d.vy_m_per_s[k] += du.dvy_m_per_s;
-            d.w_rad_per_s[k] += du.dw_rad_per_s;
-        }
-        d.x_m[k] += dt * d.vx_m_per_s[k];
-        d.y_m[k] += dt * d.vy_m_per_s[k];
-        d.angle_rad[k] += dt * d.w_rad_per_s[k];
-    }
-}
-
 std::size_t ReferenceEngine::install_bonds(double min_overlap_m) {
     const Discs& d = world_.discs;
-    list_.update(d, true);
+    update_neighbours(true);
     std::size_t installed = 0;
     for (PairEntry& pair : list_.pairs()) {
         if (pair.bond >= 0) continue;
@@ -152,7 +235,7 @@ std::size_t ReferenceEngine::install_bonds(double min_overlap_m) {
 
 double ReferenceEngine::max_overlap_m() {
     const Discs& d = world_.discs;
-    list_.update(d);
+    update_neighbours();
     double worst = 0.0;
     for (const PairEntry& pair : list_.pairs()) {
         const double dist = length(d.position(pair.j) - d.position(pair.i));
@@ -162,7 +245,8 @@ double ReferenceEngine::max_overlap_m() {
 }
 
 nlohmann::json ReferenceEngine::details() const {
-    return {{"neighbour_list_builds", list_.builds()}, {"verlet_skin_m", list_.skin_m()},
+    return {{"neighbour_list_builds", list_.builds()}, {"tool_list_builds", rigid_.tool_builds()},
+            {"verlet_skin_m", list_.skin_m()},
             {"damping_scheme", implicit_damping_ ? "implicit_per_disc" : "explicit_paper"}};
 }
 

@@ -3,12 +3,20 @@
 // grid, the shared bond law, and the semi-implicit Euler update
 // (v += dt F / m, then x += dt v) with each disc's own dashpot terms implicit
 // (bonds/implicit_damping.hpp).
+//
+// A step has two parallel phases. Each listed pair evaluates the law once and
+// keeps its result; then each disc gathers its pairs' results in ascending
+// order of the other disc (the order a serial loop over the sorted pair list
+// adds them), adds its walls and tools, and moves. No two threads write the
+// same number, and every sum runs in one fixed order, so a run gives the same
+// bits on any number of threads (docs/performance.md).
 #include <vector>
 
 #include "bonds/contact_law.hpp"
 #include "engines/common/disc_loads.hpp"
 #include "engines/engine.hpp"
 #include "engines/reference/neighbour_list.hpp"
+#include "engines/reference/rigid_neighbours.hpp"
 
 namespace soilbin::reference {
 
@@ -41,10 +49,27 @@ public:
     World take_world() { return std::move(world_); }
 
 private:
-    void add_pair_loads();
-    void add_wall_loads();
-    void add_tool_loads();
-    void integrate();
+    // What the law gave one listed pair this step (force on its disc i; disc j
+    // gets the opposite), kept for the per-disc gather.
+    struct PairResult {
+        double fx_on_i_N, fy_on_i_N, fs_N;
+        double nx, ny;                      // contact normal, i towards j
+        double cn_Ns_per_m, cs_Ns_per_m;    // dashpots that acted (implicit scheme)
+        std::uint8_t active;                // 0: apart and unbonded, no load
+    };
+    // A disc's contact with a tool this step, summed into the tool's load in disc order.
+    struct ToolShare {
+        ToolReaction reaction;
+        std::uint8_t touching;
+    };
+
+    // Rebuilds the pair list (if a disc moved half the skin, or when forced)
+    // and the rigid lists with it; sizes the per-step buffers.
+    void update_neighbours(bool force = false);
+    void evaluate_pairs();
+    void record_failures();
+    void load_and_move_disc(std::size_t k, const std::vector<Box>& tool_boxes, double r_max_m);
+    void sum_tool_loads();
     void link_bonds_to_pairs();
 
     const Scenario& scenario_;
@@ -57,7 +82,16 @@ private:
     bool implicit_damping_;
     bool tools_frozen_ = false;
     NeighbourList list_;
-    DiscLoads loads_;
+    RigidNeighbours rigid_;
+    std::vector<PairResult> results_;
+    std::vector<std::vector<ToolShare>> tool_shares_;
+    // Per thread: the failures found this step (recorded once the pair loop
+    // ends) and the touching pairs counted.
+    struct ThreadTally {
+        std::vector<std::pair<std::int32_t, bonds::FailureMode>> failures;
+        std::size_t touching_pairs = 0;
+    };
+    std::vector<ThreadTally> tallies_;
     // Tangential spring history of disc-wall and disc-tool contacts, [surface][disc].
     std::vector<std::vector<double>> wall_es_, tool_es_;
 };

@@ -1,0 +1,59 @@
+#include "engines/reference/rigid_neighbours.hpp"
+
+#include "geometry/rigid_surfaces.hpp"
+
+namespace soilbin::reference {
+
+void RigidNeighbours::rebuild(const BinSettings& bin, const Discs& d, const std::vector<Tool>& tools,
+                              std::vector<std::vector<double>>& wall_es_N,
+                              std::vector<std::vector<double>>& tool_es_N) {
+    near_wall_.assign(d.size(), 0);
+    for (std::size_t k = 0; k < d.size(); ++k) {
+        const auto walls = wall_surfaces(bin, d.position(k));
+        for (int w = 0; w < kWallCount; ++w)
+            if (walls[w].gap_m < d.r_m[k] + skin_m_) near_wall_[k] = 1;
+        if (!near_wall_[k])
+            for (int w = 0; w < kWallCount; ++w) wall_es_N[w][k] = 0.0;
+    }
+    rebuild_tools(d, tools, tool_es_N);
+}
+
+void RigidNeighbours::rebuild_tools(const Discs& d, const std::vector<Tool>& tools,
+                                    std::vector<std::vector<double>>& tool_es_N) {
+    ++tool_builds_;
+    const double margin_m = 2.0 * skin_m_;
+    tool_slot_.assign(tools.size(), std::vector<std::int32_t>(d.size(), -1));
+    tool_discs_.assign(tools.size(), {});
+    tool_offset_at_build_m_.resize(tools.size());
+    for (std::size_t t = 0; t < tools.size(); ++t) {
+        const Tool& tool = tools[t];
+        tool_offset_at_build_m_[t] = tool.offset_m;
+        const Box whole = tool_box(tool);
+        for (std::size_t k = 0; k < d.size(); ++k) {
+            const Vec2 c = d.position(k);
+            const double reach_m = d.r_m[k] + margin_m;
+            bool near = whole.near(c, reach_m);
+            if (near && tool.piece_boxes_m.size() == tool.settings.pieces.size()) {
+                near = false;
+                for (const Box& piece : tool.piece_boxes_m) near = near || piece.near(c - tool.offset_m, reach_m);
+            }
+            if (near) {
+                tool_slot_[t][k] = static_cast<std::int32_t>(tool_discs_[t].size());
+                tool_discs_[t].push_back(static_cast<std::int32_t>(k));
+            } else {
+                tool_es_N[t][k] = 0.0;
+            }
+        }
+    }
+}
+
+bool RigidNeighbours::tools_moved_too_far(const std::vector<Tool>& tools) const {
+    if (tools.size() != tool_offset_at_build_m_.size()) return true;
+    for (std::size_t t = 0; t < tools.size(); ++t) {
+        const Vec2 moved = tools[t].offset_m - tool_offset_at_build_m_[t];
+        if (dot(moved, moved) > skin_m_ * skin_m_) return true;
+    }
+    return false;
+}
+
+}  // namespace soilbin::reference

@@ -1,0 +1,40 @@
+#pragma once
+// Verlet lists for the rigid surfaces: which discs may touch a wall or a tool
+// before the next rebuild, so that a step tests only those. A disc moves less
+// than half the skin between rebuilds of the pair list (which rebuilds these
+// too), and a tool list is rebuilt once its tool has moved a skin since, so
+// margins of one and two skins leave nothing out.
+#include <cstdint>
+#include <vector>
+
+#include "state/world.hpp"
+
+namespace soilbin::reference {
+
+class RigidNeighbours {
+public:
+    explicit RigidNeighbours(double skin_m) : skin_m_(skin_m) {}
+
+    // Both lists from the current positions; the tangential history of every
+    // disc left out is cleared (it cannot be touching).
+    void rebuild(const BinSettings& bin, const Discs& discs, const std::vector<Tool>& tools,
+                 std::vector<std::vector<double>>& wall_es_N, std::vector<std::vector<double>>& tool_es_N);
+    void rebuild_tools(const Discs& discs, const std::vector<Tool>& tools,
+                       std::vector<std::vector<double>>& tool_es_N);
+    bool tools_moved_too_far(const std::vector<Tool>& tools) const;
+
+    bool near_wall(std::size_t k) const { return near_wall_[k] != 0; }
+    // Position of disc k in tool t's list, or -1 if it cannot touch that tool.
+    std::int32_t tool_slot(std::size_t t, std::size_t k) const { return tool_slot_[t][k]; }
+    const std::vector<std::int32_t>& tool_discs(std::size_t t) const { return tool_discs_[t]; }
+    std::int64_t tool_builds() const { return tool_builds_; }
+
+private:
+    double skin_m_;
+    std::vector<std::uint8_t> near_wall_;
+    std::vector<std::vector<std::int32_t>> tool_slot_, tool_discs_;
+    std::vector<Vec2> tool_offset_at_build_m_;
+    std::int64_t tool_builds_ = 0;
+};
+
+}  // namespace soilbin::reference
