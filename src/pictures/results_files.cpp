@@ -49,12 +49,17 @@ DiscPositions read_particles(const std::filesystem::path& file) {
     require_file(file);
     DiscPositions discs;
     try {
-        CsvReader<3> in(file.string());
-        in.read_header(io::ignore_extra_column, "x_m", "y_m", "r_m");
-        double x = 0, y = 0, r = 0;
-        while (in.read_row(x, y, r)) {
+        CsvReader<5> in(file.string());
+        in.read_header(io::ignore_extra_column | io::ignore_missing_column, "x_m", "y_m", "r_m", "vx_m_per_s",
+                       "vy_m_per_s");
+        for (const char* needed : {"x_m", "y_m", "r_m"})
+            if (!in.has_column(needed)) throw file_error(file, std::string("no column '") + needed + "'");
+        const bool velocities = in.has_column("vx_m_per_s") && in.has_column("vy_m_per_s");
+        double x = 0, y = 0, r = 0, vx = 0, vy = 0;
+        while (in.read_row(x, y, r, vx, vy)) {
             discs.centre_m.push_back({x, y});
             discs.r_m.push_back(r);
+            if (velocities) discs.velocity_m_per_s.push_back({vx, vy});
         }
     } catch (const io::error::base& e) {
         throw file_error(file, e.what());

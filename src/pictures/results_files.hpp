@@ -13,11 +13,15 @@
 
 namespace soilbin::pictures {
 
-// particles_*.csv: the disc centres and radii, in id order.
+// particles_*.csv: the disc centres and radii, in id order, and their
+// velocities where the file has vx_m_per_s and vy_m_per_s (empty otherwise:
+// a file written before they were saved, or one made by hand, still reads).
 struct DiscPositions {
     std::vector<Vec2> centre_m;
     std::vector<double> r_m;
+    std::vector<Vec2> velocity_m_per_s;  // empty, or one per disc
     std::size_t size() const { return centre_m.size(); }
+    bool has_velocities() const { return !centre_m.empty() && velocity_m_per_s.size() == centre_m.size(); }
 };
 DiscPositions read_particles(const std::filesystem::path& file);
 
