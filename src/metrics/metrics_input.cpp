@@ -10,7 +10,6 @@
 
 namespace soilbin::metrics {
 
-namespace {
 std::vector<ToolAtStart> tools_at_start_pose(const Scenario& scenario) {
     std::vector<ToolAtStart> tools;
     for (const ToolSettings& s : scenario.tools) {
@@ -27,7 +26,6 @@ std::vector<ToolAtStart> tools_at_start_pose(const Scenario& scenario) {
     }
     return tools;
 }
-}  // namespace
 
 pictures::DiscPositions disc_positions(const Discs& discs) {
     pictures::DiscPositions p;

@@ -31,6 +31,9 @@ struct MetricsInput {
 
 pictures::DiscPositions disc_positions(const Discs& discs);
 
+// Each tool of the scenario at its start pose (t = 0), its work still 0.
+std::vector<ToolAtStart> tools_at_start_pose(const Scenario& scenario);
+
 // At the end of a run: `initial` is the bed at bonding time.
 MetricsInput metrics_input(const Scenario& scenario, const pictures::DiscPositions& initial, const World& world);
 

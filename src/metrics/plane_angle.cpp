@@ -11,6 +11,12 @@
 namespace soilbin::metrics {
 
 std::optional<double> line_angle_to_horizontal_deg(const std::vector<Vec2>& points_m) {
+    const std::optional<LineXOnY> line = fit_x_on_y(points_m);
+    if (!line) return std::nullopt;
+    return std::atan2(1.0, std::abs(line->b)) * 180.0 / std::numbers::pi;
+}
+
+std::optional<LineXOnY> fit_x_on_y(const std::vector<Vec2>& points_m) {
     if (points_m.size() < 2) return std::nullopt;
     bool distinct = false;
     for (const Vec2& p : points_m) distinct = distinct || p.y != points_m.front().y;
@@ -25,7 +31,7 @@ std::optional<double> line_angle_to_horizontal_deg(const std::vector<Vec2>& poin
         x(r) = points_m[k].x;
     }
     const Eigen::Vector2d ab = A.colPivHouseholderQr().solve(x);
-    return std::atan2(1.0, std::abs(ab(1))) * 180.0 / std::numbers::pi;
+    return LineXOnY{ab(0), ab(1)};
 }
 
 FailurePlane failure_plane(const CellGrid& grid, const FailureZone& zone, Vec2 tip_m) {
@@ -50,7 +56,7 @@ FailurePlane failure_plane(const CellGrid& grid, const FailureZone& zone, Vec2 t
         return pts.empty() ? 0.0 : s / static_cast<double>(pts.size());
     };
     if (plane.left_deg && (!plane.right_deg || reach(plane.left_points_m) >= reach(plane.right_points_m)))
-        plane.angle_deg = plane.left_deg;
+        plane.angle_deg = plane.left_deg, plane.angle_is_left = true;
     else
         plane.angle_deg = plane.right_deg;
     return plane;

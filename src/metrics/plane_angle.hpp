@@ -13,10 +13,19 @@ namespace soilbin::metrics {
 // fewer than two distinct heights.
 std::optional<double> line_angle_to_horizontal_deg(const std::vector<Vec2>& points_m);
 
+// That least-squares line, x = a + b y (what the pictures draw).
+struct LineXOnY {
+    double a = 0.0, b = 0.0;
+    double x_at(double y) const { return a + b * y; }
+};
+std::optional<LineXOnY> fit_x_on_y(const std::vector<Vec2>& points_m);
+
 struct FailurePlane {
     std::optional<double> left_deg, right_deg;  // each side of the tip
     std::optional<double> angle_deg;            // the side reaching farther from the tip
+    bool angle_is_left = false;                 // angle_deg is left_deg
     std::vector<Vec2> left_points_m, right_points_m;
+    const std::vector<Vec2>& angle_points_m() const { return angle_is_left ? left_points_m : right_points_m; }
 };
 
 // In each row of cells at or above the tip's row, the zone cell farthest left
