@@ -72,6 +72,7 @@ add_library(soilbin_core STATIC
   src/pictures/saved_run.cpp
   src/pictures/render_results.cpp
   src/pictures/montage.cpp
+  src/pictures/zone_outlines.cpp
   src/metrics/metrics_input.cpp
   src/metrics/cell_grid.cpp
   src/metrics/failure_zone.cpp
@@ -125,6 +126,7 @@ if(SOILBIN_TESTS)
     tests/pictures/plot_test.cpp
     tests/pictures/surface_profile_test.cpp
     tests/pictures/render_test.cpp
+    tests/pictures/overlays_test.cpp
     tests/metrics/failure_zone_test.cpp
     tests/metrics/plane_angle_test.cpp
     tests/metrics/surface_heave_test.cpp

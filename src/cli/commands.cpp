@@ -43,6 +43,12 @@ std::string resolved_toml(const std::string& scenario, const std::vector<std::st
     return resolved.str();
 }
 
+// Before any work: a run would otherwise find out only after its physics.
+void check_render_options(const pictures::RenderOptions& options) {
+    if (options.colour_speed && options.colour_displacement)
+        throw std::invalid_argument("--colour-speed and --colour-displacement both fill the discs: choose one");
+}
+
 // The pictures and plots of a results folder; prints where they went.
 void render_into(const std::filesystem::path& dir, const pictures::RenderOptions& options) {
     const auto written = pictures::render_results(dir, options);
@@ -51,6 +57,7 @@ void render_into(const std::filesystem::path& dir, const pictures::RenderOptions
 }
 
 int command_run(const Arguments& a) {
+    check_render_options(a.render);
     const Scenario s = load_scenario(a.scenario, a.overrides);
     RunOptions options;
     options.engine = a.engine;
@@ -74,6 +81,7 @@ int command_run(const Arguments& a) {
 }
 
 int command_montage(const Arguments& a) {
+    check_render_options(a.render);
     if (!a.montage_labels.empty() && a.montage_labels.size() != a.montage_dirs.size())
         throw std::invalid_argument("montage: " + std::to_string(a.montage_labels.size()) + " labels for " +
                                     std::to_string(a.montage_dirs.size()) + " results folders");
@@ -95,6 +103,7 @@ int command_montage(const Arguments& a) {
 }
 
 int command_render(const Arguments& a) {
+    check_render_options(a.render);
     if (!std::filesystem::is_directory(a.results_dir))
         throw std::invalid_argument(a.results_dir + ": no such results folder");
     render_into(a.results_dir, a.render);
@@ -200,6 +209,9 @@ int soilbin_main(int argc, char** argv) {
         sub->add_flag("--colour-modes", a.render.colour_modes, "draw broken bonds coloured by failure mode");
         sub->add_flag("--colour-displacement", a.render.colour_displacement,
                       "fill the discs coloured by their displacement since t = 0");
+        sub->add_flag("--colour-speed", a.render.colour_speed, "fill the discs coloured by their speed (m/s)");
+        sub->add_flag("--failure-zones", a.render.failure_zones,
+                      "outline each tool's failure zone and its failure plane in the final picture");
     }
     CLI::App* info = app.add_subcommand("info", "validate a scenario and print its derived quantities");
     info->add_option("scenario", a.scenario, "scenario file (TOML)")->required();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "pictures/colours.hpp"
 #include "pictures/text.hpp"
@@ -50,6 +51,31 @@ void draw_discs_by_displacement(cairo_t* cr, const PixelMap& map, const DiscPosi
         cairo_arc(cr, c.x, c.y, 0.9 * map.length_px(now.r_m[k]), 0.0, 2.0 * M_PI);
         cairo_fill(cr);
     }
+}
+
+void draw_discs_by_speed(cairo_t* cr, const PixelMap& map, const DiscPositions& now, double full_scale_m_per_s) {
+    for (std::size_t k = 0; k < now.size(); ++k) {
+        const Vec2 c = map.to_px(now.centre_m[k]);
+        set_colour(cr, viridis(length(now.velocity_m_per_s[k]) / full_scale_m_per_s), kDiscAlpha);
+        cairo_arc(cr, c.x, c.y, 0.9 * map.length_px(now.r_m[k]), 0.0, 2.0 * M_PI);
+        cairo_fill(cr);
+    }
+}
+
+// Each zone's outline thin, its failure plane thicker, in the tool's colour.
+void draw_zones(cairo_t* cr, const PixelMap& map, const std::vector<ZoneOutline>& zones, const Sizes& s) {
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    for (std::size_t t = 0; t < zones.size(); ++t) {
+        set_colour(cr, zone_colour(t));
+        cairo_set_line_width(cr, 2.5 * s.unit);
+        for (const auto& [a, b] : zones[t].edges_m) line(cr, map.to_px(a), map.to_px(b));
+        cairo_stroke(cr);
+        if (!zones[t].has_plane) continue;
+        cairo_set_line_width(cr, 5.0 * s.unit);
+        line(cr, map.to_px(zones[t].plane_from_m), map.to_px(zones[t].plane_to_m));
+        cairo_stroke(cr);
+    }
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
 }
 
 void draw_bin_outline(cairo_t* cr, const PixelMap& map, const BinSettings& bin, const Sizes& s) {
@@ -162,21 +188,26 @@ double draw_mode_legend(cairo_t* cr, double x, const Sizes& s) {
     return x;
 }
 
-void draw_displacement_scale(cairo_t* cr, double x, const Sizes& s, double full_scale_m) {
+// A viridis colour bar from "<name> 0" to the full-scale label (with its unit).
+void draw_colour_scale(cairo_t* cr, double x, const Sizes& s, const std::string& name, const std::string& full_scale) {
     const double y = 20.0 * s.unit + 0.5 * s.text_px, width = 240.0 * s.unit, height = 0.6 * s.text_px;
     const double size = 0.8 * s.text_px;
     set_colour(cr, kInk);
-    x += draw_text(cr, x, y, "displacement 0", size, Align::start, Align::centre) + 10.0 * s.unit;
+    x += draw_text(cr, x, y, name + " 0", size, Align::start, Align::centre) + 10.0 * s.unit;
     constexpr int kSteps = 64;
     for (int k = 0; k < kSteps; ++k) {
         set_colour(cr, viridis((k + 0.5) / kSteps), kDiscAlpha);
         cairo_rectangle(cr, x + width * k / kSteps, y - 0.5 * height, width / kSteps + 0.5, height);
         cairo_fill(cr);
     }
-    char text[32];
-    std::snprintf(text, sizeof text, "%g mm", full_scale_m * 1e3);
     set_colour(cr, kInk);
-    draw_text(cr, x + width + 10.0 * s.unit, y, text, size, Align::start, Align::centre);
+    draw_text(cr, x + width + 10.0 * s.unit, y, full_scale, size, Align::start, Align::centre);
+}
+
+std::string with_unit(double value, const char* unit) {
+    char text[48];
+    std::snprintf(text, sizeof text, "%g %s", value, unit);
+    return text;
 }
 
 }  // namespace
@@ -197,15 +228,21 @@ void draw_bin_picture(cairo_t* cr, const PixelMap& map, const Scenario& scenario
     set_colour(cr, kBackground);
     cairo_rectangle(cr, 0, 0, map.width_px, map.height_px);
     cairo_fill(cr);
-    if (options.colour_displacement)
+    // Speed and displacement both fill the discs: speed wins (the CLI refuses both).
+    const bool speed = options.colour_speed && state.discs->has_velocities();
+    if (speed) draw_discs_by_speed(cr, map, *state.discs, options.speed_full_scale_m_per_s);
+    else if (options.colour_displacement)
         draw_discs_by_displacement(cr, map, *state.discs, initial, options.displacement_full_scale_m);
     draw_bin_outline(cr, map, scenario.bin, s);
     draw_bonds(cr, map, state, bonds, s, options.colour_modes);
+    draw_zones(cr, map, options.zones, s);
     draw_initial_surface(cr, map, scenario.bin, s);
     draw_tools(cr, map, scenario, state);
     double x = draw_time(cr, state, s) + 40.0 * s.unit + 40.0 * s.unit;
     if (options.colour_modes) x = draw_mode_legend(cr, x, s);
-    if (options.colour_displacement) draw_displacement_scale(cr, x, s, options.displacement_full_scale_m);
+    if (speed) draw_colour_scale(cr, x, s, "speed", with_unit(options.speed_full_scale_m_per_s, "m/s"));
+    else if (options.colour_displacement)
+        draw_colour_scale(cr, x, s, "displacement", with_unit(options.displacement_full_scale_m * 1e3, "mm"));
     draw_scale_bar(cr, map, scenario.bin, s);
     cairo_restore(cr);
 }

@@ -35,6 +35,13 @@ inline Rgb mode_colour(bonds::FailureMode mode) {
     return kInk;
 }
 
+// Failure-zone outlines, one per tool in the scenario's order: Okabe-Ito
+// reddish purple, orange and sky blue, apart from the failure-mode colours.
+inline Rgb zone_colour(std::size_t tool) {
+    static constexpr std::array<Rgb, 3> colours{Rgb{0.80, 0.47, 0.65}, Rgb{0.90, 0.62, 0.0}, Rgb{0.34, 0.71, 0.91}};
+    return colours[tool % colours.size()];
+}
+
 // Series colours for the plots, in order.
 inline Rgb series_colour(std::size_t k) {
     static constexpr std::array<Rgb, 6> colours{

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "pictures/image_file.hpp"
 #include "pictures/run_plots.hpp"
 #include "pictures/saved_run.hpp"
+#include "pictures/zone_outlines.hpp"
 
 namespace soilbin::pictures {
 
@@ -23,6 +25,19 @@ std::vector<ImageFormat> formats(const RenderOptions& o) {
     return f;
 }
 
+// The 99th percentile of `values`, rounded up to 1, 2 or 5 times a power of
+// ten, and no less than `floor`.
+double nice_full_scale(std::vector<double> values, double floor) {
+    if (values.empty()) return floor;
+    const auto at = values.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(values.size() - 1));
+    std::nth_element(values.begin(), at, values.end());
+    const double v = std::max(*at, floor);
+    const double power = std::pow(10.0, std::floor(std::log10(v)));
+    for (const double m : {1.0, 2.0, 5.0})
+        if (m * power >= v) return m * power;
+    return 10.0 * power;
+}
+
 }  // namespace
 
 PictureOptions picture_options(const RenderOptions& options, const SavedRun& run) {
@@ -30,7 +45,21 @@ PictureOptions picture_options(const RenderOptions& options, const SavedRun& run
     picture.colour_modes = options.colour_modes;
     picture.colour_displacement = options.colour_displacement;
     picture.displacement_full_scale_m = displacement_full_scale_m(run.initial, run.final_state().discs);
+    picture.colour_speed = options.colour_speed;
+    if (options.colour_speed) picture.speed_full_scale_m_per_s = speed_full_scale_m_per_s(run);
+    if (options.failure_zones) picture.zones = zone_outlines(run);
     return picture;
+}
+
+double speed_full_scale_m_per_s(const SavedRun& run) {
+    std::vector<double> speeds;
+    for (const DrawnState& st : run.states) {
+        if (!st.discs.has_velocities())
+            throw std::runtime_error("the particle file of " + st.stem +
+                                     " has no vx_m_per_s, vy_m_per_s columns: colouring by speed needs them");
+        for (const Vec2 v : st.discs.velocity_m_per_s) speeds.push_back(length(v));
+    }
+    return nice_full_scale(std::move(speeds), 1e-3);
 }
 
 double displacement_full_scale_m(const DiscPositions& initial, const DiscPositions& final_discs) {
@@ -38,21 +67,19 @@ double displacement_full_scale_m(const DiscPositions& initial, const DiscPositio
     for (std::size_t k = 0; k < std::min(initial.size(), final_discs.size()); ++k)
         d.push_back(length(final_discs.centre_m[k] - initial.centre_m[k]));
     if (d.empty()) return 1e-3;
-    const auto at = d.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(d.size() - 1));
-    std::nth_element(d.begin(), at, d.end());
-    const double v = std::max(*at, 1e-4);
-    const double power = std::pow(10.0, std::floor(std::log10(v)));
-    for (const double m : {1.0, 2.0, 5.0})
-        if (m * power >= v) return m * power;
-    return 10.0 * power;
+    return nice_full_scale(std::move(d), 1e-4);
 }
 
 std::vector<fs::path> render_results(const fs::path& dir, const RenderOptions& options) {
     const SavedRun run = read_saved_run(dir);
-    const PictureOptions picture = picture_options(options, run);
+    const PictureOptions final_picture = picture_options(options, run);
+    // The zones are measured at the end: the snapshots are drawn without them.
+    PictureOptions snapshot_picture = final_picture;
+    snapshot_picture.zones.clear();
     const PixelMap& map = run.map;
     auto draw_state = [&](cairo_t* cr, const DrawnState& st) {
-        draw_bin_picture(cr, map, run.scenario, st.bin, run.initial, run.bonds, picture);
+        draw_bin_picture(cr, map, run.scenario, st.bin, run.initial, run.bonds,
+                         &st == &run.final_state() ? final_picture : snapshot_picture);
     };
 
     const fs::path pictures = dir / "pictures", plots = dir / "plots";

@@ -19,6 +19,8 @@ struct RenderOptions {
     bool svg = false, pdf = false;  // also write each picture and plot as SVG, PDF
     bool colour_modes = false;
     bool colour_displacement = false;
+    bool colour_speed = false;      // discs by speed; needs the velocity columns in the particle files
+    bool failure_zones = false;     // each tool's failure zone and plane in the final picture
 };
 
 // Renders what is in `results_dir`; returns the files written. Throws
@@ -33,5 +35,10 @@ PictureOptions picture_options(const RenderOptions& options, const SavedRun& run
 // The displacement at the top of the colour scale: the 99th percentile of the
 // discs' displacements, rounded up to 1, 2 or 5 times a power of ten.
 double displacement_full_scale_m(const DiscPositions& initial, const DiscPositions& final_discs);
+
+// The speed at the top of the colour scale: the 99th percentile of the discs'
+// speeds over all the drawn states (the end alone is mostly at rest), rounded
+// up likewise. Throws std::runtime_error if a state has no velocities.
+double speed_full_scale_m_per_s(const SavedRun& run);
 
 }  // namespace soilbin::pictures
