@@ -81,6 +81,8 @@ add_library(soilbin_core STATIC
   src/metrics/loosening.cpp
   src/metrics/tool_power.cpp
   src/metrics/failure_metrics.cpp
+  src/metrics/recompute_metrics.cpp
+  src/metrics/metrics_table.cpp
   src/cli/commands.cpp
 )
 # libfccp's header trips a GCC 12 warning about its own strncpy.
@@ -121,6 +123,7 @@ if(SOILBIN_TESTS)
     tests/simulation/paper_scenarios_test.cpp
     tests/simulation/float_cases_test.cpp
     tests/cli/cli_test.cpp
+    tests/cli/metrics_command_test.cpp
     tests/compare/compare_engines_test.cpp
     tests/pictures/pixel_map_test.cpp
     tests/pictures/plot_test.cpp
@@ -134,6 +137,7 @@ if(SOILBIN_TESTS)
     tests/metrics/undisturbed_test.cpp
     tests/metrics/tool_power_test.cpp
     tests/metrics/metrics_input_test.cpp
+    tests/metrics/metrics_table_test.cpp
   )
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)

@@ -8,6 +8,8 @@
 #include <CLI/CLI.hpp>
 
 #include "compare/compare_engines.hpp"
+#include "metrics/metrics_table.hpp"
+#include "metrics/recompute_metrics.hpp"
 #include "packing/packing.hpp"
 #include "pictures/montage.hpp"
 #include "pictures/render_results.hpp"
@@ -107,6 +109,13 @@ int command_render(const Arguments& a) {
     if (!std::filesystem::is_directory(a.results_dir))
         throw std::invalid_argument(a.results_dir + ": no such results folder");
     render_into(a.results_dir, a.render);
+    return 0;
+}
+
+int command_metrics(const Arguments& a) {
+    const nlohmann::json metrics = metrics::recompute_metrics(a.results_dir);
+    std::fputs(metrics::metrics_table(metrics).c_str(), stdout);
+    std::printf("metrics: %s\n", (std::filesystem::path(a.results_dir) / "summary.json").string().c_str());
     return 0;
 }
 
@@ -213,6 +222,8 @@ int soilbin_main(int argc, char** argv) {
         sub->add_flag("--failure-zones", a.render.failure_zones,
                       "outline each tool's failure zone and its failure plane in the final picture");
     }
+    CLI::App* metrics = app.add_subcommand("metrics", "recompute the failure metrics of a results folder into its summary.json");
+    metrics->add_option("results", a.results_dir, "results folder of a run")->required();
     CLI::App* info = app.add_subcommand("info", "validate a scenario and print its derived quantities");
     info->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
     info->add_option("--set", a.overrides, "override a key: --set run.dt_s=2e-5");
@@ -226,6 +237,7 @@ int soilbin_main(int argc, char** argv) {
         if (compare->parsed()) return command_compare(a);
         if (render->parsed()) return command_render(a);
         if (montage->parsed()) return command_montage(a);
+        if (metrics->parsed()) return command_metrics(a);
         return command_info(a);
     } catch (const ScenarioError& e) {
         std::cerr << "soilbin: invalid scenario:\n" << e.what() << "\n";

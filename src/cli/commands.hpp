@@ -1,5 +1,5 @@
 #pragma once
-// The `soilbin` command line: run, render, montage, info. Exit codes: 0
+// The `soilbin` command line: run, compare, render, montage, metrics, info. Exit codes: 0
 // success, 1 a run that failed, 2 bad input (the scenario or the command line).
 namespace soilbin {
 
