@@ -73,6 +73,7 @@ add_library(soilbin_core STATIC
   src/pictures/saved_run.cpp
   src/pictures/render_results.cpp
   src/pictures/montage.cpp
+  src/pictures/zone_outlines.cpp
   src/metrics/metrics_input.cpp
   src/metrics/cell_grid.cpp
   src/metrics/failure_zone.cpp
@@ -81,6 +82,8 @@ add_library(soilbin_core STATIC
   src/metrics/loosening.cpp
   src/metrics/tool_power.cpp
   src/metrics/failure_metrics.cpp
+  src/metrics/recompute_metrics.cpp
+  src/metrics/metrics_table.cpp
   src/cli/commands.cpp
 )
 # libfccp's header trips a GCC 12 warning about its own strncpy.
@@ -121,11 +124,13 @@ if(SOILBIN_TESTS)
     tests/simulation/paper_scenarios_test.cpp
     tests/simulation/float_cases_test.cpp
     tests/cli/cli_test.cpp
+    tests/cli/metrics_command_test.cpp
     tests/compare/compare_engines_test.cpp
     tests/pictures/pixel_map_test.cpp
     tests/pictures/plot_test.cpp
     tests/pictures/surface_profile_test.cpp
     tests/pictures/render_test.cpp
+    tests/pictures/overlays_test.cpp
     tests/metrics/failure_zone_test.cpp
     tests/metrics/plane_angle_test.cpp
     tests/metrics/surface_heave_test.cpp
@@ -133,6 +138,7 @@ if(SOILBIN_TESTS)
     tests/metrics/undisturbed_test.cpp
     tests/metrics/tool_power_test.cpp
     tests/metrics/metrics_input_test.cpp
+    tests/metrics/metrics_table_test.cpp
   )
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)

@@ -8,6 +8,8 @@
 #include <CLI/CLI.hpp>
 
 #include "compare/compare_engines.hpp"
+#include "metrics/metrics_table.hpp"
+#include "metrics/recompute_metrics.hpp"
 #include "packing/packing.hpp"
 #include "pictures/montage.hpp"
 #include "pictures/render_results.hpp"
@@ -43,6 +45,12 @@ std::string resolved_toml(const std::string& scenario, const std::vector<std::st
     return resolved.str();
 }
 
+// Before any work: a run would otherwise find out only after its physics.
+void check_render_options(const pictures::RenderOptions& options) {
+    if (options.colour_speed && options.colour_displacement)
+        throw std::invalid_argument("--colour-speed and --colour-displacement both fill the discs: choose one");
+}
+
 // The pictures and plots of a results folder; prints where they went.
 void render_into(const std::filesystem::path& dir, const pictures::RenderOptions& options) {
     const auto written = pictures::render_results(dir, options);
@@ -51,6 +59,7 @@ void render_into(const std::filesystem::path& dir, const pictures::RenderOptions
 }
 
 int command_run(const Arguments& a) {
+    check_render_options(a.render);
     const Scenario s = load_scenario(a.scenario, a.overrides);
     RunOptions options;
     options.engine = a.engine;
@@ -74,6 +83,7 @@ int command_run(const Arguments& a) {
 }
 
 int command_montage(const Arguments& a) {
+    check_render_options(a.render);
     if (!a.montage_labels.empty() && a.montage_labels.size() != a.montage_dirs.size())
         throw std::invalid_argument("montage: " + std::to_string(a.montage_labels.size()) + " labels for " +
                                     std::to_string(a.montage_dirs.size()) + " results folders");
@@ -95,9 +105,17 @@ int command_montage(const Arguments& a) {
 }
 
 int command_render(const Arguments& a) {
+    check_render_options(a.render);
     if (!std::filesystem::is_directory(a.results_dir))
         throw std::invalid_argument(a.results_dir + ": no such results folder");
     render_into(a.results_dir, a.render);
+    return 0;
+}
+
+int command_metrics(const Arguments& a) {
+    const nlohmann::json metrics = metrics::recompute_metrics(a.results_dir);
+    std::fputs(metrics::metrics_table(metrics).c_str(), stdout);
+    std::printf("metrics: %s\n", (std::filesystem::path(a.results_dir) / "summary.json").string().c_str());
     return 0;
 }
 
@@ -200,7 +218,12 @@ int soilbin_main(int argc, char** argv) {
         sub->add_flag("--colour-modes", a.render.colour_modes, "draw broken bonds coloured by failure mode");
         sub->add_flag("--colour-displacement", a.render.colour_displacement,
                       "fill the discs coloured by their displacement since t = 0");
+        sub->add_flag("--colour-speed", a.render.colour_speed, "fill the discs coloured by their speed (m/s)");
+        sub->add_flag("--failure-zones", a.render.failure_zones,
+                      "outline each tool's failure zone and its failure plane in the final picture");
     }
+    CLI::App* metrics = app.add_subcommand("metrics", "recompute the failure metrics of a results folder into its summary.json");
+    metrics->add_option("results", a.results_dir, "results folder of a run")->required();
     CLI::App* info = app.add_subcommand("info", "validate a scenario and print its derived quantities");
     info->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
     info->add_option("--set", a.overrides, "override a key: --set run.dt_s=2e-5");
@@ -214,6 +237,7 @@ int soilbin_main(int argc, char** argv) {
         if (compare->parsed()) return command_compare(a);
         if (render->parsed()) return command_render(a);
         if (montage->parsed()) return command_montage(a);
+        if (metrics->parsed()) return command_metrics(a);
         return command_info(a);
     } catch (const ScenarioError& e) {
         std::cerr << "soilbin: invalid scenario:\n" << e.what() << "\n";
