@@ -14,6 +14,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(SOILBIN_TESTS "Build the Catch2 test suite" ON)
+# The stepping kernels are built for the machine that builds them (make run
+# and make test build where they run). Results do not change with it: FMA
+# contraction stays off below, and nothing is reassociated.
+option(SOILBIN_NATIVE "Optimise the kernels for the building machine's CPU (-march=native)" ON)
 option(SOILBIN_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
 find_package(box2d 2.4 REQUIRED)
@@ -90,6 +94,12 @@ add_library(soilbin_core STATIC
 set_source_files_properties(src/packing/file_packing.cpp src/pictures/results_files.cpp
                             tests/simulation/paper_scenarios_test.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
+if(SOILBIN_NATIVE)
+  set_property(SOURCE src/engines/reference/reference_engine.cpp src/engines/reference/neighbour_list.cpp
+               src/engines/reference/rigid_neighbours.cpp src/engines/common/disc_loads.cpp
+               src/geometry/rigid_surfaces.cpp src/geometry/convex_polygon.cpp
+               APPEND PROPERTY COMPILE_OPTIONS -march=native)
+endif()
 target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(soilbin_core PUBLIC box2d::box2d tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
                       CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::CAIRO Eigen3::Eigen)
@@ -121,6 +131,7 @@ if(SOILBIN_TESTS)
     tests/engines/reference/neighbour_list_test.cpp
     tests/engines/micro_cases_test.cpp
     tests/engines/reference/rest_stability_test.cpp
+    tests/engines/reference/kernel_order_test.cpp
     tests/simulation/paper_scenarios_test.cpp
     tests/simulation/float_cases_test.cpp
     tests/cli/cli_test.cpp

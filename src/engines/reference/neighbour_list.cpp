@@ -100,6 +100,9 @@ void NeighbourList::build_incidence(std::size_t n) {
     // Counting sort: for each disc, first the pairs where it is j (in
     // ascending i, as the pair list is sorted by i), then those where it is i.
     incidence_start_.assign(n + 1, 0);
+    first_pair_.assign(n + 1, 0);
+    for (const PairEntry& p : pairs_) ++first_pair_[p.i + 1];
+    for (std::size_t k = 1; k <= n; ++k) first_pair_[k] += first_pair_[k - 1];
     std::vector<std::int32_t>& as_j = fill_;
     as_j.assign(n, 0);
     for (const PairEntry& p : pairs_) {

@@ -30,6 +30,8 @@ public:
     // The pairs of disc k, in ascending order of the other disc (the order in
     // which a loop over the sorted pair list reaches k): entry e names pair
     // e >> 1, with k as its second disc j when e & 1.
+    // The pairs whose first disc is k: [first_pair(k), first_pair(k + 1)).
+    std::size_t first_pair(std::size_t k) const { return static_cast<std::size_t>(first_pair_[k]); }
     std::span<const std::int32_t> pairs_of(std::size_t k) const {
         return {incidence_.data() + incidence_start_[k], incidence_.data() + incidence_start_[k + 1]};
     }
@@ -46,7 +48,7 @@ private:
     std::vector<PairEntry> pairs_, scratch_;
     std::vector<double> x_at_build_, y_at_build_;
     std::vector<std::int32_t> cell_start_, cell_discs_, candidates_;
-    std::vector<std::int32_t> incidence_start_, incidence_, fill_;
+    std::vector<std::int32_t> incidence_start_, incidence_, fill_, first_pair_;
     std::int64_t builds_ = 0;
 };
 

@@ -12,8 +12,13 @@
 namespace soilbin::reference {
 
 namespace {
-// Verlet skin: a quarter of the smallest diameter keeps rebuilds rare in the
-// quasi-static bed while the pair list stays short.
+// Verlet skin: a quarter of the smallest diameter. The results do not depend
+// on it (a test); on the paper bed half or twice this runs at the same speed
+// (docs/performance.md).
+// Discs per block of the sweep: the block's pair results (33 B a pair, ~3
+// pairs a disc) stay in the L2 cache until the block's discs gather them.
+constexpr std::size_t kSweepBlock = 256;
+
 double skin_for(const Discs& discs) {
     if (discs.size() == 0) return 1e-3;
     return 0.5 * *std::min_element(discs.r_m.begin(), discs.r_m.end());
@@ -48,6 +53,9 @@ void ReferenceEngine::set_uniform_friction_deg(double friction_deg) {
 
 void ReferenceEngine::restore_friction() {
     soil_ = soil_law(scenario_);
+    normal_dashpot_Ns_per_m_[1] = soil_.eta_n_Ns_per_m;
+    normal_dashpot_Ns_per_m_[2] = soil_.eta_t_Ns_per_m;
+    tangential_dashpot_Ns_per_m_[1] = soil_.eta_s_Ns_per_m;
     wall_ = rigid_law(scenario_, scenario_.bin.wall_friction_deg);
     tool_law_ = tool_laws(scenario_, world_.tools);
 }
@@ -87,44 +95,63 @@ void ReferenceEngine::step() {
 
 #pragma omp parallel
     {
-        evaluate_pairs();
-#pragma omp single
-        record_failures();
-        const auto n = static_cast<std::int64_t>(d.size());
-#pragma omp for schedule(static)
-        for (std::int64_t k = 0; k < n; ++k) load_and_move_disc(static_cast<std::size_t>(k), tool_boxes, r_max_m);
+        const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+        const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+        sweep(d.size() * thread / threads, d.size() * (thread + 1) / threads, tallies_[thread], tool_boxes, r_max_m);
     }
+    record_failures();
     sum_tool_loads();
     advance_tools_and_clock(world_, dt_s_, tools_frozen_);
 }
 
-// Phase 1: the law for every listed pair (eqs. 1-10), each pair writing only
-// its own history and result. Called inside the step's parallel region.
-void ReferenceEngine::evaluate_pairs() {
-    const Discs& d = world_.discs;
-    std::vector<PairEntry>& pairs = list_.pairs();
-    const auto n_pairs = static_cast<std::int64_t>(pairs.size());
-    ThreadTally& tally = tallies_[static_cast<std::size_t>(omp_get_thread_num())];
+// The law for one listed pair (eqs. 1-10); the pair writes only its own
+// history and result.
+[[gnu::always_inline]] inline void ReferenceEngine::evaluate_pair(std::size_t p, ThreadTally& tally) {
+    PairEntry& pair = list_.pairs()[p];
+    bool intact = pair.bond >= 0 && world_.bonds.intact(pair.bond);
+    ContactOutcome c;
+    if (!evaluate_disc_pair(soil_, world_.discs, pair.i, pair.j, intact, pair.es_N, dt_s_, c)) {
+        results_.fn_N[p] = results_.fs_N[p] = results_.nx[p] = results_.ny[p] = 0.0;
+        results_.dashpots[p] = 0;
+        return;
+    }
+    if (c.force.failed != bonds::FailureMode::none) tally.failures.emplace_back(pair.bond, c.force.failed);
+    if (c.touching) ++tally.touching_pairs;
+    results_.fn_N[p] = c.force.fn_N;
+    results_.fs_N[p] = c.force.fs_N;
+    results_.nx[p] = c.frame.n.x;
+    results_.ny[p] = c.frame.n.y;
+    const double cn = c.force.cn_Ns_per_m;
+    results_.dashpots[p] = static_cast<std::uint8_t>((cn == 0.0 ? 0 : cn == soil_.eta_n_Ns_per_m ? 1 : 2) |
+                                                     (c.force.cs_Ns_per_m == 0.0 ? 0 : 4));
+}
+
+// One thread's share of a step: the discs [first, end). Every pair is
+// evaluated while both its discs are still where the step began, and each
+// disc moves once all its pairs are done. A pair belongs to its first disc i.
+// Pairs reaching past `end` come first, before the barrier (their second disc
+// belongs to the next thread, which moves it after the barrier); then one pass
+// evaluates the pairs of disc k, gathers k's load and moves it, so that the
+// results are read while still in cache. Called inside the parallel region.
+void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tally,
+                            const std::vector<Box>& tool_boxes, double r_max_m) {
     tally.failures.clear();
     tally.touching_pairs = 0;
-#pragma omp for schedule(static)
-    for (std::int64_t p = 0; p < n_pairs; ++p) {
-        PairEntry& pair = pairs[p];
-        PairResult& r = results_[p];
-        bool intact = pair.bond >= 0 && world_.bonds.intact(pair.bond);
-        ContactOutcome c;
-        if (!evaluate_disc_pair(soil_, d, pair.i, pair.j, intact, pair.es_N, dt_s_, c)) {
-            r.active = 0;
-            continue;
-        }
-        if (c.force.failed != bonds::FailureMode::none) tally.failures.emplace_back(pair.bond, c.force.failed);
-        r = {c.load.force_on_i_N.x, c.load.force_on_i_N.y, c.force.fs_N, c.frame.n.x, c.frame.n.y,
-             c.force.cn_Ns_per_m, c.force.cs_Ns_per_m, 1};
-        if (c.touching) ++tally.touching_pairs;
+    const std::vector<PairEntry>& pairs = list_.pairs();
+    const auto reaches_past_end = [&](std::size_t p) { return static_cast<std::size_t>(pairs[p].j) >= end; };
+    for (std::size_t k = first; k < end; ++k)
+        for (std::size_t p = list_.first_pair(k + 1); p-- > list_.first_pair(k) && reaches_past_end(p);)
+            evaluate_pair(p, tally);
+#pragma omp barrier
+    for (std::size_t block = first; block < end; block += kSweepBlock) {
+        const std::size_t block_end = std::min(end, block + kSweepBlock);
+        for (std::size_t p = list_.first_pair(block); p < list_.first_pair(block_end); ++p)
+            if (!reaches_past_end(p)) evaluate_pair(p, tally);
+        for (std::size_t k = block; k < block_end; ++k) load_and_move_disc(k, tool_boxes, r_max_m);
     }
 }
 
-// Failures are recorded once the pair loop is over, so that no thread reads a
+// Failures are recorded once the step is over, so that no thread reads a
 // bond's state while another writes it; their order does not matter (counts
 // and the first failure time of one step).
 void ReferenceEngine::record_failures() {
@@ -135,8 +162,8 @@ void ReferenceEngine::record_failures() {
     }
 }
 
-// Phase 2 for disc k: its load in the serial order (body, pairs by the other
-// disc's index, walls, tools), then the semi-implicit update.
+// Disc k: its load in the serial order (body, pairs by the other disc's
+// index, walls, tools), then the semi-implicit update.
 void ReferenceEngine::load_and_move_disc(std::size_t k, const std::vector<Box>& tool_boxes, double r_max_m) {
     Discs& d = world_.discs;
     const double r = d.r_m[k];
@@ -144,14 +171,18 @@ void ReferenceEngine::load_and_move_disc(std::size_t k, const std::vector<Box>& 
     add_body_load(sum, d.m_kg[k], d.inertia_kgm2[k], d.velocity(k), d.w_rad_per_s[k], gravity_m_per_s2_,
                   global_damping_per_s_);
     for (const std::int32_t e : list_.pairs_of(k)) {
-        const PairResult& p = results_[static_cast<std::size_t>(e >> 1)];
-        if (!p.active) continue;
-        const Vec2 on_i{p.fx_on_i_N, p.fy_on_i_N};
-        if (e & 1)
-            add_contact_load(sum, implicit_damping_, {p.nx, p.ny}, p.cn_Ns_per_m, p.cs_Ns_per_m, -1.0 * on_i,
-                             r * p.fs_N, -r);
-        else
-            add_contact_load(sum, implicit_damping_, {p.nx, p.ny}, p.cn_Ns_per_m, p.cs_Ns_per_m, on_i, r * p.fs_N, r);
+        const auto p = static_cast<std::size_t>(e >> 1);
+        // Disc j of a pair gets the opposite force and the lever -r (contact_law.hpp).
+        const double side = (e & 1) ? -1.0 : 1.0;
+        bonds::PairForce f;
+        f.fn_N = results_.fn_N[p];
+        f.fs_N = results_.fs_N[p];
+        const Vec2 n{results_.nx[p], results_.ny[p]};
+        const bonds::PairLoad load = bonds::pair_load({n, perp(n)}, f, r, r);
+        const std::uint8_t code = results_.dashpots[p];
+        add_contact_load(sum, implicit_damping_, n, normal_dashpot_Ns_per_m_[code & 3],
+                         tangential_dashpot_Ns_per_m_[code >> 2], side * load.force_on_i_N, load.torque_i_Nm,
+                         side * r);
     }
     if (rigid_.near_wall(k)) {
         const auto walls = wall_surfaces(scenario_.bin, d.position(k));
@@ -246,6 +277,7 @@ double ReferenceEngine::max_overlap_m() {
 
 nlohmann::json ReferenceEngine::details() const {
     return {{"neighbour_list_builds", list_.builds()}, {"tool_list_builds", rigid_.tool_builds()},
+            {"listed_pairs", list_.pairs().size()},
             {"verlet_skin_m", list_.skin_m()},
             {"damping_scheme", implicit_damping_ ? "implicit_per_disc" : "explicit_paper"}};
 }

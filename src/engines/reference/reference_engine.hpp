@@ -49,13 +49,18 @@ public:
     World take_world() { return std::move(world_); }
 
 private:
-    // What the law gave one listed pair this step (force on its disc i; disc j
-    // gets the opposite), kept for the per-disc gather.
-    struct PairResult {
-        double fx_on_i_N, fy_on_i_N, fs_N;
-        double nx, ny;                      // contact normal, i towards j
-        double cn_Ns_per_m, cs_Ns_per_m;    // dashpots that acted (implicit scheme)
-        std::uint8_t active;                // 0: apart and unbonded, no load
+    // What the law gave each listed pair this step, kept for the per-disc
+    // gather (structure of arrays, 33 bytes a pair, as the gather's speed is
+    // bound by reading them). A pair that is apart and unbonded keeps zeros,
+    // so the gather adds it without a branch. The dashpots that acted are
+    // coded: bits 0-1 the normal one (0 none, 1 eta_n, 2 eta_t), bit 2 the
+    // tangential one (eta_s).
+    struct PairResults {
+        std::vector<double> fn_N, fs_N, nx, ny;  // scalar forces; contact normal, i towards j
+        std::vector<std::uint8_t> dashpots;
+        void resize(std::size_t n) {
+            fn_N.resize(n), fs_N.resize(n), nx.resize(n), ny.resize(n), dashpots.resize(n);
+        }
     };
     // A disc's contact with a tool this step, summed into the tool's load in disc order.
     struct ToolShare {
@@ -66,9 +71,12 @@ private:
     // Rebuilds the pair list (if a disc moved half the skin, or when forced)
     // and the rigid lists with it; sizes the per-step buffers.
     void update_neighbours(bool force = false);
-    void evaluate_pairs();
-    void record_failures();
+    struct ThreadTally;
+    void sweep(std::size_t first_disc, std::size_t end_disc, ThreadTally& tally, const std::vector<Box>& tool_boxes,
+               double r_max_m);
+    void evaluate_pair(std::size_t p, ThreadTally& tally);
     void load_and_move_disc(std::size_t k, const std::vector<Box>& tool_boxes, double r_max_m);
+    void record_failures();
     void sum_tool_loads();
     void link_bonds_to_pairs();
 
@@ -83,7 +91,8 @@ private:
     bool tools_frozen_ = false;
     NeighbourList list_;
     RigidNeighbours rigid_;
-    std::vector<PairResult> results_;
+    PairResults results_;
+    double normal_dashpot_Ns_per_m_[3] = {}, tangential_dashpot_Ns_per_m_[2] = {};
     std::vector<std::vector<ToolShare>> tool_shares_;
     // Per thread: the failures found this step (recorded once the pair loop
     // ends) and the touching pairs counted.
