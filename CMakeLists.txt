@@ -84,7 +84,8 @@ add_library(soilbin_core STATIC
 )
 # libfccp's header trips a GCC 12 warning about its own strncpy.
 set_source_files_properties(src/packing/file_packing.cpp src/pictures/results_files.cpp
-                            tests/simulation/paper_scenarios_test.cpp
+                            tests/simulation/paper_scenarios_test.cpp tests/teaching/bond_demos_test.cpp
+                            tests/teaching/beam_demo_test.cpp tests/teaching/soil_demos_test.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
 target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(soilbin_core PUBLIC box2d::box2d tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
@@ -132,6 +133,9 @@ if(SOILBIN_TESTS)
     tests/metrics/undisturbed_test.cpp
     tests/metrics/tool_power_test.cpp
     tests/metrics/metrics_input_test.cpp
+    tests/teaching/bond_demos_test.cpp
+    tests/teaching/beam_demo_test.cpp
+    tests/teaching/soil_demos_test.cpp
   )
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)
