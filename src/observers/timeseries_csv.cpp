@@ -12,6 +12,12 @@ TimeseriesRecorder::TimeseriesRecorder(const World& world) {
         const std::string& n = tool.settings.name;
         text_.field(n + "_fx_N").field(n + "_fy_N").field(n + "_moment_Nm").field(n + "_offset_y_m");
     }
+    for (std::size_t k = 0; k < world.discs.size() && watched_discs_.size() < kMaxWatchedDiscs; ++k) {
+        if (!world.discs.prescribed[k]) continue;
+        watched_discs_.push_back(k);
+        const std::string n = "disc" + std::to_string(k);
+        text_.field(n + "_fx_N").field(n + "_fy_N").field(n + "_torque_Nm");
+    }
     text_.end_row();
 }
 
@@ -32,6 +38,9 @@ void TimeseriesRecorder::sample(const World& w) {
         .field(ke);
     for (const Tool& tool : w.tools)
         text_.field(tool.force_N.x).field(tool.force_N.y).field(tool.moment_Nm).field(tool.offset_m.y);
+    // The net load of the last step on a prescribed disc: contacts, bonds, gravity.
+    for (const std::size_t k : watched_discs_)
+        text_.field(w.discs.fx_N[k]).field(w.discs.fy_N[k]).field(w.discs.torque_Nm[k]);
     text_.end_row();
     ++rows_;
 }

@@ -62,6 +62,27 @@ PlotSpec tool_force_plot(const Timeseries& t, const Scenario& scenario, bool ver
     return plot;
 }
 
+PlotSpec prescribed_disc_plot(const Timeseries& t, bool torque) {
+    PlotSpec plot;
+    plot.title = torque ? "Torque on each prescribed disc" : "Force on each prescribed disc";
+    plot.x_label = kTimeLabel;
+    plot.y_label = torque ? "torque (N m)" : "force (N)";
+    plot.y_includes_zero = true;
+    std::size_t colour = 0;
+    for (const std::string& name : t.names) {
+        const std::string suffix = "_fx_N";
+        if (!name.starts_with("disc") || !name.ends_with(suffix)) continue;
+        const std::string disc = name.substr(0, name.size() - suffix.size());
+        if (torque) {
+            plot.series.push_back(column_series(t, disc + "_torque_Nm", disc, series_colour(colour++)));
+        } else {
+            plot.series.push_back(column_series(t, disc + "_fx_N", disc + " F_x", series_colour(colour++)));
+            plot.series.push_back(column_series(t, disc + "_fy_N", disc + " F_y", series_colour(colour++)));
+        }
+    }
+    return plot;
+}
+
 PlotSpec kinetic_energy_plot(const Timeseries& t) {
     PlotSpec plot;
     plot.title = "Kinetic energy of the discs";
@@ -115,6 +136,14 @@ std::vector<std::filesystem::path> write_run_plots(const std::filesystem::path& 
                                       [&](cairo_t* cr) {
                                           draw_plot(cr, whole, vertical);
                                           draw_plot(cr, {0, kPlotHeight_px, kPlotWidth_px, kPlotHeight_px}, horizontal);
+                                      }));
+    }
+    if (const PlotSpec force = prescribed_disc_plot(timeseries, false); !force.series.empty()) {
+        const PlotSpec torque = prescribed_disc_plot(timeseries, true);
+        written.push_back(write_image(folder / "prescribed_discs", format, kPlotWidth_px, 2 * kPlotHeight_px,
+                                      [&](cairo_t* cr) {
+                                          draw_plot(cr, whole, force);
+                                          draw_plot(cr, {0, kPlotHeight_px, kPlotWidth_px, kPlotHeight_px}, torque);
                                       }));
     }
     one("kinetic_energy", kinetic_energy_plot(timeseries));

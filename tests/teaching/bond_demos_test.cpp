@@ -3,9 +3,12 @@
 // paper's equations, as the tutorials work them.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "support/paper_soil.hpp"
+#include "support/run_command.hpp"
 #include "teaching/teaching_runs.hpp"
 
 using namespace soilbin;
@@ -59,12 +62,24 @@ TEST_CASE("demo 1: the bond breaks in tension once the pair has opened d_c (r_i 
 }
 
 TEST_CASE("demo 1: summary.json reports the one tensile break at the time the tutorial reads", "[teaching]") {
-    const auto results = testing::run_demo(testing::teaching_scenario("01-bond-in-tension.toml"), "01");
+    // As the tutorial runs it, pictures and plots included.
+    const auto results = std::filesystem::temp_directory_path() / "soilbin-teaching-01-cli";
+    std::filesystem::remove_all(results);
+    const auto run = testing::run_soilbin("run scenarios/teaching/01-bond-in-tension.toml --quiet --out " + results.string());
+    REQUIRE(run.exit_code == 0);
     const auto summary = testing::read_summary(results);
     CHECK(summary["bonds_broken"]["tensile"] == 1);
     CHECK(summary["bonds_broken"]["shear_compression"] == 0);
     CHECK(summary["bonds_broken"]["shear_tension"] == 0);
     CHECK(summary["first_failure_time_s"].get<double>() == Approx(0.0385).margin(1.5 * dt));
+    // timeseries.csv, every 10 steps: the load on the moving disc follows eq. 3
+    // down to the sample after step 960, k_t (1 um - 959 x 0.04 um) - eta_t v
+    // = -25.39 N (k_np would give -33.8 N), and is 0 once the bond has broken.
+    const auto [time, fx] = testing::timeseries_columns(results, "time_s", "disc1_fx_N");
+    CHECK(*std::min_element(fx.begin(), fx.end()) == Approx(6.75e5 * (1e-6 - 959 * 4e-8) - eta_t * 1e-3).margin(0.1));
+    CHECK(fx.back() == 0.0);
+    // ... and the plot of it that the tutorial shows.
+    CHECK(std::filesystem::file_size(results / "plots" / "prescribed_discs.png") > 1000);
 }
 
 TEST_CASE("demo 2a: sheared under compression, the bond fails at eq. 5's limit and keeps eq. 9's friction",
