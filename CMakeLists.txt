@@ -86,6 +86,7 @@ add_library(soilbin_core STATIC
 set_source_files_properties(src/packing/file_packing.cpp src/pictures/results_files.cpp
                             tests/simulation/paper_scenarios_test.cpp tests/teaching/bond_demos_test.cpp
                             tests/teaching/beam_demo_test.cpp tests/teaching/soil_demos_test.cpp
+                            tests/teaching/tutorial_pages_test.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
 target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(soilbin_core PUBLIC box2d::box2d tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
@@ -136,6 +137,7 @@ if(SOILBIN_TESTS)
     tests/teaching/bond_demos_test.cpp
     tests/teaching/beam_demo_test.cpp
     tests/teaching/soil_demos_test.cpp
+    tests/teaching/tutorial_pages_test.cpp
   )
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)
