@@ -87,8 +87,8 @@ TEST_CASE("demo 2a: sheared under compression, the bond fails at eq. 5's limit a
     const Scenario s = testing::teaching_scenario("02-bond-in-shear-compression.toml");
     auto engine = testing::prepared_engine(s);
     const double r = 0.0035, vt = 0.01, en = 9e5 * 2e-5;  // 20 um of overlap: e_n = 18 N (eq. 2)
-    // Eq. 5: e_n tan(phi) + C = 18 x 1.22984 + 65.9 = 88.04 N, reached by
-    // e_s = k_sp v_t t (eq. 4) at t = 88.04 / 900 = 0.0978 s.
+    // Eq. 5: e_n tan(phi) + C = 18 x 1.2305 + 65.9 = 88.05 N, reached by
+    // e_s = k_sp v_t t (eq. 4) at t = 88.05 / 900 = 0.0978 s.
     const double limit = en * testing::tan_deg(50.9) + 65.9;
     const Break b = step_until_broken(*engine, 4000);
     CHECK(engine->world().bonds.mode(0) == FailureMode::shear_compression);
