@@ -92,7 +92,9 @@ add_library(soilbin_core STATIC
 )
 # libfccp's header trips a GCC 12 warning about its own strncpy.
 set_source_files_properties(src/packing/file_packing.cpp src/pictures/results_files.cpp
-                            tests/simulation/paper_scenarios_test.cpp
+                            tests/simulation/paper_scenarios_test.cpp tests/teaching/bond_demos_test.cpp
+                            tests/teaching/beam_demo_test.cpp tests/teaching/soil_demos_test.cpp
+                            tests/teaching/tutorial_pages_test.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
 if(SOILBIN_NATIVE)
   set_property(SOURCE src/engines/reference/reference_engine.cpp src/engines/reference/neighbour_list.cpp
@@ -150,6 +152,10 @@ if(SOILBIN_TESTS)
     tests/metrics/tool_power_test.cpp
     tests/metrics/metrics_input_test.cpp
     tests/metrics/metrics_table_test.cpp
+    tests/teaching/bond_demos_test.cpp
+    tests/teaching/beam_demo_test.cpp
+    tests/teaching/soil_demos_test.cpp
+    tests/teaching/tutorial_pages_test.cpp
   )
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)
