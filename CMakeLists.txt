@@ -62,6 +62,7 @@ add_library(soilbin_core STATIC
   src/compare/metrics.cpp
   src/compare/compare_engines.cpp
   src/observers/snapshots.cpp
+  src/observers/frames_file.cpp
   src/pictures/results_files.cpp
   src/pictures/surface_profile.cpp
   src/pictures/text.cpp
@@ -132,6 +133,7 @@ if(SOILBIN_TESTS)
     tests/metrics/undisturbed_test.cpp
     tests/metrics/tool_power_test.cpp
     tests/metrics/metrics_input_test.cpp
+    tests/observers/frames_file_test.cpp
   )
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)

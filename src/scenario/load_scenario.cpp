@@ -152,6 +152,12 @@ RunSettings read_run(TomlReader& r) {
         optional_or(r, "run.output_every_s", "s, timeseries sampling interval, > 0", kPositive, run.output_every_s);
     run.global_damping_per_s = optional_or(r, "run.global_damping_per_s", "1/s, viscous damping of the run, >= 0",
                                            kNonNegative, run.global_damping_per_s);
+    run.frames_every_s = optional_or(r, "run.frames_every_s", "s, interval of the viewer's frames, 0: none",
+                                     kNonNegative, run.frames_every_s);
+    // A frame is taken at a step, so frames closer than a step would repeat one.
+    if (run.frames_every_s > 0.0 && run.dt_s > 0.0 && run.frames_every_s < run.dt_s)
+        r.error_at("run.frames_every_s", "run.frames_every_s = " + number_text(run.frames_every_s) +
+                                             " must be 0 (no frames) or at least run.dt_s = " + number_text(run.dt_s));
     return run;
 }
 

@@ -24,6 +24,9 @@ struct RunSettings {
     // pictures, increasing, each in [0, duration_s]. Absent in the file: the
     // start, the quarter points of each tool's motion within the run, and the end.
     std::vector<double> snapshots_s;
+    // Interval of the frames the viewer plays (frames.bin, docs/viewer.md);
+    // 0: no frames.
+    double frames_every_s = 0.0;
 };
 
 struct BinSettings {

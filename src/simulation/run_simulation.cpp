@@ -9,6 +9,7 @@
 #include "metrics/failure_metrics.hpp"
 #include "observers/atomic_file.hpp"
 #include "observers/final_state_csv.hpp"
+#include "observers/frames_file.hpp"
 #include "observers/progress.hpp"
 #include "observers/snapshots.hpp"
 #include "observers/summary_json.hpp"
@@ -55,10 +56,13 @@ EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const 
     SnapshotRecorder snapshots(s.run.snapshots_s);
     timeseries.sample(engine->world());
     snapshots.observe(engine->world(), s.run.dt_s);
+    FramesRecorder frames(s, engine->world());
+    frames.observe(engine->world(), s.run.dt_s);
     for (std::int64_t k = 1; k <= steps; ++k) {
         engine->step();
         if (k % sample_every == 0 || k == steps) timeseries.sample(engine->world());
         snapshots.observe(engine->world(), s.run.dt_s);
+        frames.observe(engine->world(), s.run.dt_s);
         progress.update(phase, engine->world().time_s, s.run.duration_s, k, engine->world());
     }
     timing.wall_time_s = seconds_since(run_start);
@@ -73,6 +77,7 @@ EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const 
     write_file_atomically(out / "bonds_final.csv", bonds_csv(engine->world().bonds));
     write_file_atomically(out / "timeseries.csv", timeseries.csv());
     snapshots.write(out);
+    frames.write(out);
     write_file_atomically(out / "summary.json", run.summary.dump(2) + "\n");
     progress.message(phase + ": " + std::to_string(steps) + " steps in " + std::to_string(timing.wall_time_s) +
                      " s, " + std::to_string(static_cast<long long>(run.summary["particle_steps_per_second"].get<double>())) +

@@ -832,3 +832,15 @@ TEST_CASE("arc_pieces refuses shapes that are not bars", "[geometry][arc]") {
     CHECK_THROWS_AS(arc_pieces({0, 0}, 0.1, 0.01, 0.0, 360.0, 2), std::invalid_argument);  // 180 degrees each
     CHECK_NOTHROW(arc_pieces({0, 0}, 0.1, 0.01, 0.0, 360.0, 3));
 }
+
+TEST_CASE("frames are off by default, and their interval must be 0 or at least a step", "[scenario][frames]") {
+    CHECK(load_scenario_from_string(kBase, kInline).run.frames_every_s == 0.0);
+    const std::string given = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nframes_every_s = 0.0065");
+    CHECK(load_scenario_from_string(given, kInline).run.frames_every_s == Approx(0.0065));
+    const std::string negative = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nframes_every_s = -0.01");
+    message_with(errors_of(negative), {at_line(negative, "frames_every_s"), "run.frames_every_s = -0.01 must be >= 0"});
+    const std::string too_fine = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nframes_every_s = 1e-5");
+    message_with(errors_of(too_fine),
+                 {at_line(too_fine, "frames_every_s"), "run.frames_every_s = 1e-5 must be 0 (no frames) or at least "
+                                                       "run.dt_s = 4e-5"});
+}
