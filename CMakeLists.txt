@@ -81,13 +81,24 @@ add_library(soilbin_core STATIC
   src/metrics/loosening.cpp
   src/metrics/tool_power.cpp
   src/metrics/failure_metrics.cpp
+  src/viewer/view_page.cpp
   src/cli/commands.cpp
 )
 # libfccp's header trips a GCC 12 warning about its own strncpy.
 set_source_files_properties(src/packing/file_packing.cpp src/pictures/results_files.cpp
                             tests/simulation/paper_scenarios_test.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
-target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+# The viewer's page (src/viewer/page/) compiled in as string constants; editing
+# a page file re-runs CMake, which regenerates the header.
+set(SOILBIN_PAGE_DIR ${PROJECT_SOURCE_DIR}/src/viewer/page)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${SOILBIN_PAGE_DIR}/view.html ${SOILBIN_PAGE_DIR}/view.css ${SOILBIN_PAGE_DIR}/view.js)
+file(READ ${SOILBIN_PAGE_DIR}/view.html SOILBIN_PAGE_HTML)
+file(READ ${SOILBIN_PAGE_DIR}/view.css SOILBIN_PAGE_CSS)
+file(READ ${SOILBIN_PAGE_DIR}/view.js SOILBIN_PAGE_JS)
+configure_file(src/viewer/page_template.hpp.in ${PROJECT_BINARY_DIR}/generated/viewer/page_template.hpp @ONLY)
+target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
+                           ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(soilbin_core PUBLIC box2d::box2d tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
                       CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::CAIRO Eigen3::Eigen)
 
@@ -134,6 +145,7 @@ if(SOILBIN_TESTS)
     tests/metrics/tool_power_test.cpp
     tests/metrics/metrics_input_test.cpp
     tests/observers/frames_file_test.cpp
+    tests/viewer/view_page_test.cpp
   )
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)
@@ -142,4 +154,19 @@ if(SOILBIN_TESTS)
     SOILBIN_BINARY="$<TARGET_FILE:soilbin>")
   add_dependencies(soilbin_tests soilbin)
   catch_discover_tests(soilbin_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+  # The viewer in a real headless Chromium (tests/viewer/, docs/viewer.md).
+  # Registered whether or not node, chromium and playwright-core are present,
+  # so that a machine without them fails it loudly instead of skipping it;
+  # `make test` installs all three.
+  find_program(SOILBIN_NODE node)
+  if(SOILBIN_NODE)
+    add_test(NAME viewer_in_chromium
+             COMMAND ${SOILBIN_NODE} ${PROJECT_SOURCE_DIR}/tests/viewer/view_in_chromium.mjs $<TARGET_FILE:soilbin>
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  else()
+    add_test(NAME viewer_in_chromium
+             COMMAND sh -c "echo 'viewer_in_chromium: node not found; make test installs nodejs, npm and chromium' >&2; exit 1")
+  endif()
+  set_tests_properties(viewer_in_chromium PROPERTIES TIMEOUT 300 LABELS "viewer;slow")
 endif()

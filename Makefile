@@ -6,9 +6,10 @@ BUILD_DIR ?= build
 SCENARIO  ?= scenarios/paper/two-curved-shanks.toml
 JOBS      ?= $(shell nproc)
 DEBIAN_PACKAGES = build-essential cmake libbox2d-dev libeigen3-dev catch2 libfccp-dev \
-                  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libcairo2-dev pkg-config libbenchmark-dev
+                  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libcairo2-dev pkg-config libbenchmark-dev \
+                  chromium nodejs npm
 
-.PHONY: deps build run test bench clean
+.PHONY: deps build run test viewer-test-deps bench clean
 
 deps:
 	@missing=$$(for p in $(DEBIAN_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -25,7 +26,11 @@ build: deps
 run: build
 	$(BUILD_DIR)/soilbin run $(SCENARIO) --threads $(JOBS)
 
-test: build
+# playwright-core for the viewer's browser test (tests/viewer/), from its lock file.
+viewer-test-deps: deps
+	cd tests/viewer && npm ci --no-audit --no-fund --loglevel=error
+
+test: build viewer-test-deps
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 # Benchmarks (not part of make test): medians of 3 repetitions to bench/results.json.

@@ -14,6 +14,7 @@
 #include "scenario/derived.hpp"
 #include "scenario/load_scenario.hpp"
 #include "simulation/run_simulation.hpp"
+#include "viewer/view_page.hpp"
 
 namespace soilbin {
 
@@ -32,6 +33,7 @@ struct Arguments {
     pictures::RenderOptions render;
     std::string montage_out;
     std::vector<std::string> montage_dirs, montage_labels;
+    std::string view_out;
 };
 
 // The scenario as run, --set overrides applied, for the results' scenario.toml.
@@ -98,6 +100,12 @@ int command_render(const Arguments& a) {
     if (!std::filesystem::is_directory(a.results_dir))
         throw std::invalid_argument(a.results_dir + ": no such results folder");
     render_into(a.results_dir, a.render);
+    return 0;
+}
+
+int command_view(const Arguments& a) {
+    const auto written = viewer::write_view_page(a.results_dir, a.view_out);
+    std::printf("view: %s (open it in a browser; it needs no server)\n", written.string().c_str());
     return 0;
 }
 
@@ -201,6 +209,9 @@ int soilbin_main(int argc, char** argv) {
         sub->add_flag("--colour-displacement", a.render.colour_displacement,
                       "fill the discs coloured by their displacement since t = 0");
     }
+    CLI::App* view = app.add_subcommand("view", "write one HTML page that plays a run's frames (run.frames_every_s)");
+    view->add_option("results", a.results_dir, "results folder of a run with frames")->required();
+    view->add_option("--out", a.view_out, "page to write (default RESULTS/view.html)");
     CLI::App* info = app.add_subcommand("info", "validate a scenario and print its derived quantities");
     info->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
     info->add_option("--set", a.overrides, "override a key: --set run.dt_s=2e-5");
@@ -214,6 +225,7 @@ int soilbin_main(int argc, char** argv) {
         if (compare->parsed()) return command_compare(a);
         if (render->parsed()) return command_render(a);
         if (montage->parsed()) return command_montage(a);
+        if (view->parsed()) return command_view(a);
         return command_info(a);
     } catch (const ScenarioError& e) {
         std::cerr << "soilbin: invalid scenario:\n" << e.what() << "\n";
