@@ -1,7 +1,8 @@
 // soilbin viewer: plays a run's frames (docs/viewer.md for the format).
 // Everything is drawn on 2D canvases; the bonds of one state and the discs of
 // one colour each go into a single path, so that a frame of the paper's bin
-// (13,167 discs, ~25,000 bonds) is a handful of fill/stroke calls.
+// (13,167 discs, ~25,000 bonds) is a handful of stroke calls; discs are
+// copies of small pre-drawn bitmaps (discSprite).
 // State for tests and the console: window.soilbinViewer.
 (function () {
   "use strict";
@@ -139,6 +140,34 @@
   // ------------------------------------------------------------ drawing the bin
   const sx = new Float32Array(N), sy = new Float32Array(N);
 
+  // Discs are rasterised here, span by span, into one ImageData that is put
+  // on the canvas before the lines: filling a path of 13,000 arcs takes a
+  // software rasteriser (headless Chromium, a machine without GPU canvas)
+  // hundreds of milliseconds, and even 13,000 drawImage calls tens; this takes
+  // a few. The discs lose their antialiasing, which at 2-3 px nobody sees.
+  let layer = null, layerPixels = null;
+  const rgba = (css) => { const [r, g, b] = css.match(/\d+/g).map(Number); return (255 << 24 | b << 16 | g << 8 | r) >>> 0; };
+  const WHITE32 = 0xffffffff, DISC32 = rgba(DISC), RAMP32 = Uint32Array.from(rampColours.map(rgba));
+  function discLayer(w, h) {
+    if (!layer || layer.width !== w || layer.height !== h) {
+      layer = new ImageData(w, h);
+      layerPixels = new Uint32Array(layer.data.buffer);  // little-endian RGBA as one word per pixel
+    }
+    layerPixels.fill(WHITE32);
+    return layerPixels;
+  }
+  function fillDisc(px, w, h, cx, cy, r, colour) {
+    const y0 = Math.max(0, Math.ceil(cy - r - 0.5)), y1 = Math.min(h - 1, Math.floor(cy + r - 0.5));
+    let any = false;
+    for (let y = y0; y <= y1; y++) {
+      const dy = y + 0.5 - cy, half = Math.sqrt(Math.max(0, r * r - dy * dy));
+      const x0 = Math.max(0, Math.round(cx - half)), x1 = Math.min(w, Math.round(cx + half));
+      if (x1 > x0) { px.fill(colour, y * w + x0, y * w + x1); any = true; }
+    }
+    // A disc smaller than a pixel still shows as one.
+    if (!any && cx >= 0 && cx < w && cy >= 0 && cy < h) px[Math.floor(cy) * w + Math.floor(cx)] = colour;
+  }
+
   function drawBin() {
     const t0 = performance.now();
     const w = ui.canvas.width, h = ui.canvas.height, s = view.scale, dpr = window.devicePixelRatio || 1;
@@ -150,60 +179,50 @@
     }
     const X = (x) => (x - view.x0) * s, Y = (y) => (view.y0 - y) * s;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.fillStyle = "#fff";
-    ctx.fillRect(0, 0, w, h);
 
-    // The bin's walls and floor, the initial surface.
-    const halfW = header.bin.width_m / 2, depth = header.bin.depth_m;
-    ctx.strokeStyle = WALL;
-    ctx.lineWidth = 2 * dpr;
-    ctx.beginPath();
-    ctx.moveTo(X(-halfW), Y(world.top));
-    ctx.lineTo(X(-halfW), Y(-depth));
-    ctx.lineTo(X(halfW), Y(-depth));
-    ctx.lineTo(X(halfW), Y(world.top));
-    ctx.stroke();
-    ctx.strokeStyle = SURFACE;
-    ctx.lineWidth = 1 * dpr;
-    ctx.setLineDash([6 * dpr, 4 * dpr]);
-    ctx.beginPath();
-    ctx.moveTo(X(-halfW), Y(0));
-    ctx.lineTo(X(halfW), Y(0));
-    ctx.stroke();
-    ctx.setLineDash([]);
+    // The bin's walls and floor, and the initial surface, over the discs.
+    const drawBinOutline = () => {
+      const halfW = header.bin.width_m / 2, depth = header.bin.depth_m;
+      ctx.strokeStyle = WALL;
+      ctx.lineWidth = 2 * dpr;
+      ctx.beginPath();
+      ctx.moveTo(X(-halfW), Y(world.top));
+      ctx.lineTo(X(-halfW), Y(-depth));
+      ctx.lineTo(X(halfW), Y(-depth));
+      ctx.lineTo(X(halfW), Y(world.top));
+      ctx.stroke();
+      ctx.strokeStyle = SURFACE;
+      ctx.lineWidth = 1 * dpr;
+      ctx.setLineDash([6 * dpr, 4 * dpr]);
+      ctx.beginPath();
+      ctx.moveTo(X(-halfW), Y(0));
+      ctx.lineTo(X(halfW), Y(0));
+      ctx.stroke();
+      ctx.setLineDash([]);
+    };
 
     // Only what is on screen goes into the paths (it matters when zoomed in).
     const pad = 0.01 * s;
     const visible = (k) => sx[k] > -pad && sx[k] < w + pad && sy[k] > -pad && sy[k] < h + pad;
 
     let discsDrawn = 0;
+    const px = discLayer(w, h);
     if (ui.discs.checked) {
-      const buckets = ui.displacement.checked ? RAMP : 1;
-      const paths = [];
-      for (let b = 0; b < buckets; b++) paths.push(new Path2D());
-      const first = buckets > 1 ? frameViews(0).positions : null;
+      const first = ui.displacement.checked ? frameViews(0).positions : null;
       const dscale = (RAMP - 1) / displacementMax * quantum;
       for (let k = 0; k < N; k++) {
         if (!visible(k)) continue;
-        let b = 0;
+        let colour = DISC32;
         if (first) {
           const d = Math.hypot(pos[2 * k] - first[2 * k], pos[2 * k + 1] - first[2 * k + 1]) * dscale;
-          b = Math.min(RAMP - 1, Math.round(d));
+          colour = RAMP32[Math.min(RAMP - 1, Math.round(d))];
         }
-        const r = radii[k] * s;
-        // Below ~1.5 px a square reads the same as a circle and fills much faster.
-        if (r < 1.5) paths[b].rect(sx[k] - r, sy[k] - r, 2 * r, 2 * r);
-        else {
-          paths[b].moveTo(sx[k] + r, sy[k]);
-          paths[b].arc(sx[k], sy[k], r, 0, 2 * Math.PI);
-        }
+        fillDisc(px, w, h, sx[k], sy[k], radii[k] * s, colour);
         discsDrawn++;
       }
-      for (let b = 0; b < buckets; b++) {
-        ctx.fillStyle = buckets > 1 ? rampColours[b] : DISC;
-        ctx.fill(paths[b]);
-      }
     }
+    ctx.putImageData(layer, 0, 0);
+    drawBinOutline();
 
     // Bonds: one path per state. Intact ones when "intact bonds" is on, the
     // broken ones (coloured by how they failed) when "failure modes" is on.
@@ -284,7 +303,7 @@
     if (ui.discs.checked && ui.displacement.checked)
       parts.push(`displacement 0 <span class="ramp" style="background:linear-gradient(to right,${rampColours.join(",")})"></span> ` +
                  `${+(displacementMax * 1000).toPrecision(3)} mm`);
-    ui.legend.innerHTML = parts.join(" ");
+    ui.legend.innerHTML = parts.join(" &nbsp; ");
     ui.legend.style.display = parts.length ? "" : "none";
   }
 
