@@ -7,7 +7,10 @@ SCENARIO  ?= scenarios/paper/two-curved-shanks.toml
 JOBS      ?= $(shell nproc)
 DEBIAN_PACKAGES = build-essential cmake libbox2d-dev libeigen3-dev catch2 libfccp-dev \
                   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libcairo2-dev pkg-config libbenchmark-dev \
-                  chromium nodejs npm
+                  chromium
+# Debian's nodejs and npm, only where no node/npm is installed: a Node.js from
+# elsewhere (NodeSource bundles npm) conflicts with Debian's npm package.
+NODE_PACKAGES = nodejs npm
 
 .PHONY: deps build run test viewer-test-deps bench clean
 
@@ -28,9 +31,14 @@ run: build
 
 # playwright-core for the viewer's browser test (tests/viewer/), from its lock file.
 viewer-test-deps: deps
+	@if ! command -v node >/dev/null || ! command -v npm >/dev/null; then \
+	  echo "installing: $(NODE_PACKAGES)"; \
+	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $(NODE_PACKAGES); \
+	fi
 	cd tests/viewer && npm ci --no-audit --no-fund --loglevel=error
 
-test: build viewer-test-deps
+test: viewer-test-deps build  # node first: CMake looks for it when it configures
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 # Benchmarks (not part of make test): medians of 3 repetitions to bench/results.json.
