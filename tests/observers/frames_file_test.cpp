@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <string>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -85,7 +87,8 @@ TEST_CASE("a frame packs tool offsets, quantised positions and bond states in th
 }
 
 TEST_CASE("a run writes frames.bin and frames.json; its last frame's bonds are bonds_final.csv", "[frames][slow]") {
-    const fs::path out = fs::temp_directory_path() / "soilbin-frames-test";
+    // Unique per process: ctest runs tests in parallel, and other build trees may too.
+    const fs::path out = fs::temp_directory_path() / ("soilbin-frames-test-" + std::to_string(::getpid()));
     fs::remove_all(out);
     const auto r = testing::run_soilbin("run scenarios/tests/small-bin.toml --quiet --no-pictures "
                                         "--set run.duration_s=0.05 --set run.frames_every_s=0.01 --out " +
@@ -120,4 +123,5 @@ TEST_CASE("a run writes frames.bin and frames.json; its last frame's bonds are b
               Approx(final_discs.centre_m[k].y).margin(0.5 * q + 1e-9));
     }
     for (const auto& entry : fs::directory_iterator(out)) CHECK_THAT(entry.path().string(), !Catch::Contains(".tmp"));
+    fs::remove_all(out);
 }
