@@ -151,6 +151,52 @@ try {
   assert.equal(pixels.modeA, 0, "no failure-mode colour at t = 0");
   assert.ok(pixels.modeB > 20, "failure-mode colours at the last frame");
 
+  // Each disc where the last frame puts it, in the colour of its displacement
+  // since frame 0: the colour at its centre, bonds and broken bonds hidden.
+  await page.locator("#slider").fill(String(last));
+  await page.uncheck("#show-bonds");
+  await page.uncheck("#show-modes");
+  await page.check("#show-displacement");
+  await page.waitForFunction((k) => soilbinViewer.drawnFrame === k && soilbinViewer.drawn.intactBonds === 0, last);
+  const shotColours = await page.locator("#bin").screenshot({ path: path.join(scratch, "frame-end-displacement.png") });
+  const ramp = await page.evaluate(() => ({ max: soilbinViewer.displacementMax_m, colours: soilbinViewer.displacementColours }));
+  const q = L.positions.quantum_m, N = header.disc_count;
+  const posAt = (k, d) => bin.readInt16LE(k * L.frame_bytes + L.positions.offset + 2 * d);
+  const centres = [];
+  for (let d = 0; d < N; d++) {
+    const x = posAt(last, 2 * d) * q, y = posAt(last, 2 * d + 1) * q;
+    const moved = Math.hypot(posAt(last, 2 * d) - posAt(0, 2 * d), posAt(last, 2 * d + 1) - posAt(0, 2 * d + 1)) * q;
+    const bucket = Math.min(ramp.colours.length - 1, Math.round(moved / ramp.max * (ramp.colours.length - 1)));
+    centres.push({ x, y, colour: ramp.colours[bucket].match(/\d+/g).map(Number), bucket });
+  }
+  const screen = await page.evaluate((cs) => cs.map((c) => soilbinViewer.worldToScreen(c.x, c.y)), centres);
+  const colourCheck = await page.evaluate(async ([b64, centres, screen]) => {
+    const img = new Image();
+    img.src = "data:image/png;base64," + b64;
+    await img.decode();
+    const c = document.createElement("canvas");
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext("2d");
+    g.drawImage(img, 0, 0);
+    const px = g.getImageData(0, 0, c.width, c.height).data;
+    let match = 0, moved = 0, movedMatch = 0;
+    centres.forEach((d, k) => {
+      const i = 4 * (Math.floor(screen[k][1]) * c.width + Math.floor(screen[k][0]));
+      const ok = Math.abs(px[i] - d.colour[0]) + Math.abs(px[i + 1] - d.colour[1]) + Math.abs(px[i + 2] - d.colour[2]) <= 6;
+      match += ok;
+      if (d.bucket > 0) { moved++; movedMatch += ok; }
+    });
+    return { match, moved, movedMatch, total: centres.length };
+  }, [shotColours.toString("base64"), centres, screen]);
+  console.log(`disc centres in their displacement colour: ${colourCheck.match} of ${colourCheck.total} ` +
+              `(${colourCheck.movedMatch} of the ${colourCheck.moved} that moved)`);
+  // A few centres lie under a tool, the surface line or a wall.
+  assert.ok(colourCheck.match >= 0.95 * colourCheck.total, "disc centres drawn in their displacement colour");
+  assert.ok(colourCheck.moved > 20 && colourCheck.movedMatch >= 0.9 * colourCheck.moved, "moved discs drawn where and as they moved");
+  await page.check("#show-bonds");
+  await page.uncheck("#show-displacement");
+
   // Play runs forward; pause stops.
   await page.locator("#slider").fill("0");
   await page.waitForFunction(() => soilbinViewer.drawnFrame === 0);

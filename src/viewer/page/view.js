@@ -548,6 +548,7 @@
     get playing() { return state.playing; },
     get view() { return { ...view }; },
     displacementMax_m: displacementMax,
+    displacementColours: rampColours.slice(),  // the ramp's buckets, 0 to displacementMax_m
     setFrame,
     setPlaying,
     // Draws frame k now (not at the next animation frame) and returns its draw time, ms: for timing.
