@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "compare/compare_engines.hpp"
+#include "observers/frames_file.hpp"
 #include "packing/packing.hpp"
 #include "pictures/montage.hpp"
 #include "pictures/render_results.hpp"
@@ -72,6 +73,10 @@ int command_run(const Arguments& a) {
                 broken["shear_tension"].get<std::size_t>());
     std::printf("results: %s\n", options.out_dir.string().c_str());
     if (!a.no_pictures) render_into(options.out_dir, a.render);
+    if (s.run.frames_every_s > 0.0)
+        std::printf("frames: %zu in %s; `soilbin view %s` writes a page that plays them\n",
+                    frame_count(s.run.duration_s, s.run.frames_every_s),
+                    (options.out_dir / "frames.bin").string().c_str(), options.out_dir.string().c_str());
     return 0;
 }
 
@@ -167,6 +172,11 @@ int command_info(const Arguments& a) {
     std::printf("governing bound   %.3g s (%s)\n", dt.governing_s, dt.governing_name);
     std::printf("steps             %lld for %.3f s (settling not included)\n",
                 static_cast<long long>(std::llround(s.run.duration_s / s.run.dt_s)), s.run.duration_s);
+    if (s.run.frames_every_s > 0.0)
+        std::printf("frames            %zu, every %.4g s, for soilbin view\n",
+                    frame_count(s.run.duration_s, s.run.frames_every_s), s.run.frames_every_s);
+    else
+        std::printf("frames            none (set run.frames_every_s for soilbin view)\n");
     for (const ToolSettings& tool : s.tools)
         std::printf("tool              %s: %zu convex pieces, friction %.1f deg\n", tool.name.c_str(),
                     tool.pieces.size(), tool.friction_deg);
