@@ -72,7 +72,8 @@ assert.equal(atStart[0], B, "every bond intact at t = 0");
 assert.ok(atLast[1] + atLast[2] + atLast[3] > 0, "the shank broke bonds by the last frame (else the test proves little)");
 
 // ------------------------------------------------------------ the page in Chromium
-const browser = await chromium.launch({ executablePath: chromiumPath, args: ["--no-sandbox"] });
+// As root (CI containers) Chromium needs --no-sandbox; a small /dev/shm needs the other.
+const browser = await chromium.launch({ executablePath: chromiumPath, args: ["--no-sandbox", "--disable-dev-shm-usage"] });
 let exitCode = 0;
 try {
   const page = await browser.newPage({ viewport: { width: 1400, height: 800 }, deviceScaleFactor: 1 });
@@ -215,12 +216,15 @@ try {
   const drawMs = await page.evaluate(() => { const t = soilbinViewer.drawTimesMs.sort((a, b) => a - b); return t[t.length >> 1]; });
   console.log(`median frame draw ${drawMs.toFixed(1)} ms (${header.disc_count} discs, ${B} bonds)`);
   assert.deepEqual(errors, [], "no errors in the page");
-  console.log(`view_in_chromium: pass (screenshots in ${scratch})`);
+  console.log(`view_in_chromium: pass${process.env.SOILBIN_VIEWER_KEEP ? ` (screenshots in ${scratch})` : ""}`);
 } catch (e) {
   console.error(e);
   exitCode = 1;
 } finally {
   await browser.close();
 }
-if (exitCode === 0) fs.rmSync(results, { recursive: true, force: true });
+// On failure the run, its page and the screenshots stay for a look; on
+// success too with SOILBIN_VIEWER_KEEP=1.
+if (exitCode === 0 && !process.env.SOILBIN_VIEWER_KEEP) fs.rmSync(scratch, { recursive: true, force: true });
+else console.error(`view_in_chromium: the run, its page and the screenshots are in ${scratch}`);
 process.exit(exitCode);

@@ -485,7 +485,9 @@
     box.addEventListener("change", () => { updateLegend(); requestDraw(); });
   ui.reset.addEventListener("click", fit);
   document.addEventListener("keydown", (e) => {
-    if (e.target instanceof HTMLSelectElement) return;
+    // Buttons, check boxes and the speed menu keep their own keys (space clicks them).
+    if (e.target instanceof HTMLSelectElement || e.target instanceof HTMLButtonElement ||
+        (e.target instanceof HTMLInputElement && e.target !== ui.slider)) return;
     if (e.key === " ") { e.preventDefault(); setPlaying(!state.playing); }
     else if (e.target !== ui.slider && (e.key === "ArrowRight" || e.key === "ArrowLeft")) {
       setPlaying(false);
