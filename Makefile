@@ -6,9 +6,13 @@ BUILD_DIR ?= build
 SCENARIO  ?= scenarios/paper/two-curved-shanks.toml
 JOBS      ?= $(shell nproc)
 DEBIAN_PACKAGES = build-essential cmake libbox2d-dev libeigen3-dev catch2 libfccp-dev \
-                  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libcairo2-dev pkg-config libbenchmark-dev
+                  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libcairo2-dev pkg-config libbenchmark-dev \
+                  chromium
+# Debian's nodejs and npm, only where no node/npm is installed: a Node.js from
+# elsewhere (NodeSource bundles npm) conflicts with Debian's npm package.
+NODE_PACKAGES = nodejs npm
 
-.PHONY: deps build run test bench clean
+.PHONY: deps build run test viewer-test-deps bench clean
 
 deps:
 	@missing=$$(for p in $(DEBIAN_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -25,7 +29,16 @@ build: deps
 run: build
 	$(BUILD_DIR)/soilbin run $(SCENARIO) --threads $(JOBS)
 
-test: build
+# playwright-core for the viewer's browser test (tests/viewer/), from its lock file.
+viewer-test-deps: deps
+	@if ! command -v node >/dev/null || ! command -v npm >/dev/null; then \
+	  echo "installing: $(NODE_PACKAGES)"; \
+	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $(NODE_PACKAGES); \
+	fi
+	cd tests/viewer && npm ci --no-audit --no-fund --loglevel=error
+
+test: viewer-test-deps build  # node first: CMake looks for it when it configures
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 # Benchmarks (not part of make test): medians of 3 repetitions to bench/results.json.

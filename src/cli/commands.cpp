@@ -10,12 +10,14 @@
 #include "compare/compare_engines.hpp"
 #include "metrics/metrics_table.hpp"
 #include "metrics/recompute_metrics.hpp"
+#include "observers/frames_file.hpp"
 #include "packing/packing.hpp"
 #include "pictures/montage.hpp"
 #include "pictures/render_results.hpp"
 #include "scenario/derived.hpp"
 #include "scenario/load_scenario.hpp"
 #include "simulation/run_simulation.hpp"
+#include "viewer/view_page.hpp"
 
 namespace soilbin {
 
@@ -34,6 +36,7 @@ struct Arguments {
     pictures::RenderOptions render;
     std::string montage_out;
     std::vector<std::string> montage_dirs, montage_labels;
+    std::string view_out;
 };
 
 // The scenario as run, --set overrides applied, for the results' scenario.toml.
@@ -79,6 +82,10 @@ int command_run(const Arguments& a) {
                 broken["shear_tension"].get<std::size_t>());
     std::printf("results: %s\n", options.out_dir.string().c_str());
     if (!a.no_pictures) render_into(options.out_dir, a.render);
+    if (s.run.frames_every_s > 0.0)
+        std::printf("frames: %zu in %s; `soilbin view %s` writes a page that plays them\n",
+                    frame_count(s.run.duration_s, s.run.frames_every_s),
+                    (options.out_dir / "frames.bin").string().c_str(), options.out_dir.string().c_str());
     return 0;
 }
 
@@ -116,6 +123,12 @@ int command_metrics(const Arguments& a) {
     const nlohmann::json metrics = metrics::recompute_metrics(a.results_dir);
     std::fputs(metrics::metrics_table(metrics).c_str(), stdout);
     std::printf("metrics: %s\n", (std::filesystem::path(a.results_dir) / "summary.json").string().c_str());
+    return 0;
+}
+
+int command_view(const Arguments& a) {
+    const auto written = viewer::write_view_page(a.results_dir, a.view_out);
+    std::printf("view: %s (open it in a browser; it needs no server)\n", written.string().c_str());
     return 0;
 }
 
@@ -177,6 +190,11 @@ int command_info(const Arguments& a) {
     std::printf("governing bound   %.3g s (%s)\n", dt.governing_s, dt.governing_name);
     std::printf("steps             %lld for %.3f s (settling not included)\n",
                 static_cast<long long>(std::llround(s.run.duration_s / s.run.dt_s)), s.run.duration_s);
+    if (s.run.frames_every_s > 0.0)
+        std::printf("frames            %zu, every %.4g s, for soilbin view\n",
+                    frame_count(s.run.duration_s, s.run.frames_every_s), s.run.frames_every_s);
+    else
+        std::printf("frames            none (set run.frames_every_s for soilbin view)\n");
     for (const ToolSettings& tool : s.tools)
         std::printf("tool              %s: %zu convex pieces, friction %.1f deg\n", tool.name.c_str(),
                     tool.pieces.size(), tool.friction_deg);
@@ -224,6 +242,9 @@ int soilbin_main(int argc, char** argv) {
     }
     CLI::App* metrics = app.add_subcommand("metrics", "recompute the failure metrics of a results folder into its summary.json");
     metrics->add_option("results", a.results_dir, "results folder of a run")->required();
+    CLI::App* view = app.add_subcommand("view", "write one HTML page that plays a run's frames (run.frames_every_s)");
+    view->add_option("results", a.results_dir, "results folder of a run with frames")->required();
+    view->add_option("--out", a.view_out, "page to write (default RESULTS/view.html)");
     CLI::App* info = app.add_subcommand("info", "validate a scenario and print its derived quantities");
     info->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
     info->add_option("--set", a.overrides, "override a key: --set run.dt_s=2e-5");
@@ -238,6 +259,7 @@ int soilbin_main(int argc, char** argv) {
         if (render->parsed()) return command_render(a);
         if (montage->parsed()) return command_montage(a);
         if (metrics->parsed()) return command_metrics(a);
+        if (view->parsed()) return command_view(a);
         return command_info(a);
     } catch (const ScenarioError& e) {
         std::cerr << "soilbin: invalid scenario:\n" << e.what() << "\n";
