@@ -133,6 +133,7 @@ if(SOILBIN_TESTS)
     tests/pictures/overlays_test.cpp
     tests/metrics/failure_zone_test.cpp
     tests/metrics/plane_angle_test.cpp
+    tests/metrics/outer_plane_test.cpp
     tests/metrics/surface_heave_test.cpp
     tests/metrics/loosening_test.cpp
     tests/metrics/undisturbed_test.cpp

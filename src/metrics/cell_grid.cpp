@@ -48,6 +48,14 @@ BondCounts count_bonds(const CellGrid& grid, const pictures::DiscPositions& init
     return c;
 }
 
+std::vector<Vec2> broken_bond_positions(const pictures::DiscPositions& initial,
+                                        const std::vector<pictures::SavedBond>& bonds) {
+    std::vector<Vec2> positions;
+    for (const pictures::SavedBond& b : bonds)
+        if (b.mode != bonds::FailureMode::none) positions.push_back(0.5 * (initial.centre_m[b.i] + initial.centre_m[b.j]));
+    return positions;
+}
+
 std::vector<bool> failed_cells(const BondCounts& counts, double threshold) {
     std::vector<bool> failed(counts.total.size(), false);
     for (std::size_t k = 0; k < failed.size(); ++k)

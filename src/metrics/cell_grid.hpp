@@ -33,6 +33,11 @@ struct BondCounts {
 BondCounts count_bonds(const CellGrid& grid, const pictures::DiscPositions& initial,
                        const std::vector<pictures::SavedBond>& bonds);
 
+// The positions (midpoints at bonding time) of the broken bonds, in any mode:
+// the failure plane is fitted through those on the zone's outer boundary.
+std::vector<Vec2> broken_bond_positions(const pictures::DiscPositions& initial,
+                                        const std::vector<pictures::SavedBond>& bonds);
+
 // A cell fails when it holds at least one bond and the broken share of its bonds is >= threshold.
 std::vector<bool> failed_cells(const BondCounts& counts, double threshold = 0.5);
 

@@ -23,6 +23,7 @@ nlohmann::json failure_metrics(const MetricsInput& in, const MetricsSettings& se
     const CellGrid grid = grid_over(in.initial, in.final, in.bin_width_m, settings.cell_m);
     const BondCounts counts = count_bonds(grid, in.initial, in.bonds);
     const std::vector<bool> failed = failed_cells(counts, settings.failed_threshold);
+    const std::vector<Vec2> broken = broken_bond_positions(in.initial, in.bonds);
     std::vector<bool> in_any_zone(grid.size(), false);
 
     nlohmann::json zones = nlohmann::json::array(), planes = nlohmann::json::array(),
@@ -41,9 +42,15 @@ nlohmann::json failure_metrics(const MetricsInput& in, const MetricsSettings& se
                          {"broken_fraction", zone.broken_fraction()},
                          {"outline_m", points_json(outline)}});
 
-        const FailurePlane plane = failure_plane(grid, zone, tool_tip(tool.pieces_m));
+        const FailurePlane plane = failure_plane(grid, zone, tool.pieces_m, broken);
+        const char* sides[3] = {"left", "over", "right"};
         planes.push_back({{"tool", tool.name},
                           {"angle_deg", or_null(plane.angle_deg)},
+                          {"outer_side", plane.angle_deg ? nlohmann::json(plane.angle_is_left ? "left" : "right")
+                                                         : nlohmann::json(nullptr)},
+                          {"outer_widening_per_rise", or_null(plane.outer_widening_per_rise)},
+                          {"inner_deg", or_null(plane.inner_deg)},
+                          {"tool_side", sides[plane.tool_side + 1]},
                           {"left_deg", or_null(plane.left_deg)},
                           {"right_deg", or_null(plane.right_deg)}});
 

@@ -34,31 +34,68 @@ std::optional<LineXOnY> fit_x_on_y(const std::vector<Vec2>& points_m) {
     return LineXOnY{ab(0), ab(1)};
 }
 
-FailurePlane failure_plane(const CellGrid& grid, const FailureZone& zone, Vec2 tip_m) {
-    std::map<int, std::pair<double, double>> extent;  // row -> (leftmost x, rightmost x)
-    for (std::size_t c : zone.cells) {
-        const Vec2 p = grid.centre(c);
-        if (p.y < tip_m.y - 0.5 * grid.cell_m) continue;
-        auto [it, fresh] = extent.try_emplace(grid.row(c), p.x, p.x);
-        if (!fresh) it->second = {std::min(it->second.first, p.x), std::max(it->second.second, p.x)};
-    }
+int tool_side(const std::vector<std::vector<Vec2>>& pieces_m, Vec2 tip_m, double cell_m) {
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& piece : pieces_m)
+        for (Vec2 v : piece) sum += v.x, ++n;
+    if (n == 0) return 0;
+    const double offset = sum / n - tip_m.x;
+    return offset < -cell_m ? -1 : offset > cell_m ? 1 : 0;
+}
+
+FailurePlane failure_plane(const CellGrid& grid, const FailureZone& zone,
+                           const std::vector<std::vector<Vec2>>& tool_pieces_m,
+                           const std::vector<Vec2>& broken_bonds_m) {
     FailurePlane plane;
-    for (const auto& [row, lr] : extent) {
-        const double y = grid.origin_m.y + (row + 0.5) * grid.cell_m;
-        if (lr.first < tip_m.x) plane.left_points_m.push_back({lr.first, y});
-        if (lr.second > tip_m.x) plane.right_points_m.push_back({lr.second, y});
+    plane.tip_m = tool_tip(tool_pieces_m);
+    plane.tool_side = tool_side(tool_pieces_m, plane.tip_m, grid.cell_m);
+    const Vec2 tip = plane.tip_m;
+    std::vector<bool> in_zone(grid.size(), false);
+    for (std::size_t c : zone.cells) in_zone[c] = true;
+    const std::vector<bool> at_tool = cells_touching(grid, tool_pieces_m);
+
+    // row -> the broken bond farthest left, and farthest right. For a tool over
+    // its tip each side counts only the bonds on its side of the tip; for a tool
+    // with a side the whole row counts, so that a crack leaning back over the
+    // tool is still followed up to the surface.
+    std::map<int, std::pair<std::optional<Vec2>, std::optional<Vec2>>> extreme;
+    for (const Vec2& p : broken_bonds_m) {
+        const long cell = grid.cell_of(p);
+        if (cell < 0 || !in_zone[static_cast<std::size_t>(cell)]) continue;
+        const auto c = static_cast<std::size_t>(cell);
+        if (grid.centre(c).y < tip.y - 0.5 * grid.cell_m) continue;
+        auto& [left, right] = extreme[grid.row(c)];
+        for (const int side : {-1, 1}) {
+            if (plane.tool_side == 0 && (p.x - tip.x) * side <= 0.0) continue;
+            // Away from the tool, a bond beside the steel is the tool's track, not the crack.
+            if (side != plane.tool_side && at_tool[c]) continue;
+            std::optional<Vec2>& far = side < 0 ? left : right;
+            if (!far || (p.x - far->x) * side > 0.0) far = p;
+        }
+    }
+    for (const auto& [row, lr] : extreme) {
+        if (lr.first) plane.left_points_m.push_back(*lr.first);
+        if (lr.second) plane.right_points_m.push_back(*lr.second);
     }
     plane.left_deg = line_angle_to_horizontal_deg(plane.left_points_m);
     plane.right_deg = line_angle_to_horizontal_deg(plane.right_points_m);
-    auto reach = [&](const std::vector<Vec2>& pts) {
-        double s = 0.0;
-        for (const Vec2& p : pts) s += std::abs(p.x - tip_m.x);
-        return pts.empty() ? 0.0 : s / static_cast<double>(pts.size());
-    };
-    if (plane.left_deg && (!plane.right_deg || reach(plane.left_points_m) >= reach(plane.right_points_m)))
-        plane.angle_deg = plane.left_deg, plane.angle_is_left = true;
-    else
-        plane.angle_deg = plane.right_deg;
+
+    if (plane.tool_side != 0) {
+        plane.angle_is_left = plane.tool_side > 0;
+    } else {
+        auto reach = [&](const std::vector<Vec2>& pts) {
+            double s = 0.0;
+            for (const Vec2& p : pts) s += std::abs(p.x - tip.x);
+            return pts.empty() ? 0.0 : s / static_cast<double>(pts.size());
+        };
+        plane.angle_is_left =
+            plane.left_deg && (!plane.right_deg || reach(plane.left_points_m) >= reach(plane.right_points_m));
+    }
+    plane.angle_deg = plane.angle_is_left ? plane.left_deg : plane.right_deg;
+    plane.inner_deg = plane.angle_is_left ? plane.right_deg : plane.left_deg;
+    if (const auto line = plane.angle_deg ? fit_x_on_y(plane.angle_points_m()) : std::nullopt)
+        plane.outer_widening_per_rise = plane.angle_is_left ? -line->b : line->b;
     return plane;
 }
 

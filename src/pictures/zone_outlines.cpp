@@ -42,14 +42,15 @@ std::vector<ZoneOutline> zone_outlines(const SavedRun& run) {
     const metrics::CellGrid grid = metrics::grid_over(run.initial, final_discs, run.scenario.bin.width_m, settings.cell_m);
     const metrics::BondCounts counts = metrics::count_bonds(grid, run.initial, run.bonds);
     const std::vector<bool> failed = metrics::failed_cells(counts, settings.failed_threshold);
+    const std::vector<Vec2> broken = metrics::broken_bond_positions(run.initial, run.bonds);
     std::vector<ZoneOutline> outlines;
     for (const metrics::ToolAtStart& tool : metrics::tools_at_start_pose(run.scenario)) {
         const metrics::FailureZone zone =
             metrics::failure_zone(grid, failed, metrics::cells_touching(grid, tool.pieces_m), counts);
         ZoneOutline outline;
         outline.edges_m = zone_edges_m(grid, zone);
-        const Vec2 tip = metrics::tool_tip(tool.pieces_m);
-        set_plane(outline, grid, metrics::failure_plane(grid, zone, tip), tip);
+        const metrics::FailurePlane plane = metrics::failure_plane(grid, zone, tool.pieces_m, broken);
+        set_plane(outline, grid, plane, plane.tip_m);
         outlines.push_back(std::move(outline));
     }
     return outlines;
