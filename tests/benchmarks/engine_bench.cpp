@@ -4,7 +4,10 @@
 // a fresh copy of it from t = 0 (the shanks start moving at once).
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <memory>
+
+#include <omp.h>
 
 #include "engines/engine.hpp"
 #include "observers/progress.hpp"
@@ -15,45 +18,67 @@ using namespace soilbin;
 
 namespace {
 
-struct PaperBed {
+struct Bed {
     Scenario scenario;
     World world;
 };
 
-const PaperBed& paper_bed() {
-    static const PaperBed bed = [] {
-        PaperBed b;
-        b.scenario = load_scenario(std::string(SOILBIN_SOURCE_DIR) + "/scenarios/paper/two-curved-shanks.toml");
+// Each scenario's bed is prepared once per process (not timed).
+const Bed& bed(const std::string& scenario_path) {
+    static std::map<std::string, Bed> beds;
+    auto found = beds.find(scenario_path);
+    if (found == beds.end()) {
+        Bed b;
+        b.scenario = load_scenario(std::string(SOILBIN_SOURCE_DIR) + "/" + scenario_path);
         Progress quiet(false);
         b.world = prepare_packing(b.scenario, quiet).world;
-        return b;
-    }();
-    return bed;
+        found = beds.emplace(scenario_path, std::move(b)).first;
+    }
+    return found->second;
 }
 
-// Steps per iteration: enough to cover neighbour-list rebuilds and a few
+// Steps a fresh copy of the bed from t = 0 (the shanks start moving at once):
+// enough steps per iteration to cover neighbour-list rebuilds and the first
 // bond failures, few enough for Box2D to finish in seconds.
-void run_engine(benchmark::State& state, const char* engine_name, int steps) {
-    const PaperBed& bed = paper_bed();
+void run_engine(benchmark::State& state, const std::string& scenario_path, const char* engine_name, int steps,
+                int threads) {
+    const Bed& b = bed(scenario_path);
+    omp_set_num_threads(threads);
     std::int64_t particle_steps = 0;
     for (auto _ : state) {
         state.PauseTiming();
-        std::unique_ptr<Engine> engine = make_engine(engine_name, bed.scenario, bed.world);
+        std::unique_ptr<Engine> engine = make_engine(engine_name, b.scenario, b.world);
         state.ResumeTiming();
         for (int k = 0; k < steps; ++k) engine->step();
         particle_steps += static_cast<std::int64_t>(engine->world().discs.size()) * steps;
     }
+    omp_set_num_threads(1);
     state.counters["particle_steps_per_s"] =
         benchmark::Counter(static_cast<double>(particle_steps), benchmark::Counter::kIsRate);
-    state.counters["discs"] = static_cast<double>(bed.world.discs.size());
+    // Wall time per disc and step, ns: flat across the scaling series if the cost is linear in N.
+    state.counters["ns_per_particle_step"] = benchmark::Counter(
+        static_cast<double>(particle_steps) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["discs"] = static_cast<double>(b.world.discs.size());
+    state.counters["threads"] = threads;
 }
 
-void BM_reference_paper(benchmark::State& state) { run_engine(state, "reference", 1000); }
-void BM_box2d_paper(benchmark::State& state) { run_engine(state, "box2d", 50); }
+const char* const kPaper = "scenarios/paper/two-curved-shanks.toml";
+
+void BM_reference_paper(benchmark::State& state) {
+    run_engine(state, kPaper, "reference", 1000, static_cast<int>(state.range(0)));
+}
+void BM_box2d_paper(benchmark::State& state) { run_engine(state, kPaper, "box2d", 50, 1); }
+void BM_reference_scaling(benchmark::State& state) {
+    static const char* const series[] = {"scenarios/scaling/13k.toml", "scenarios/scaling/52k.toml",
+                                         "scenarios/scaling/210k.toml"};
+    run_engine(state, series[state.range(0)], "reference", 200, 1);
+}
 
 }  // namespace
 
-BENCHMARK(BM_reference_paper)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_reference_paper)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_box2d_paper)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+// Arg: 0, 1, 2 for the 13k, 52k and 210k bins (scenarios/scaling/).
+BENCHMARK(BM_reference_scaling)->ArgName("bin")->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 BENCHMARK_MAIN();
