@@ -101,7 +101,6 @@ set_source_files_properties(src/packing/file_packing.cpp src/pictures/results_fi
 if(SOILBIN_NATIVE)
   set_property(SOURCE src/engines/reference/reference_engine.cpp src/engines/reference/neighbour_list.cpp
                src/engines/reference/rigid_neighbours.cpp src/engines/common/disc_loads.cpp
-               src/geometry/rigid_surfaces.cpp src/geometry/convex_polygon.cpp
                APPEND PROPERTY COMPILE_OPTIONS -march=native)
 endif()
 # The viewer's page (src/viewer/page/) compiled in as string constants; editing
