@@ -130,9 +130,11 @@ void ReferenceEngine::step() {
 // evaluated while both its discs are still where the step began, and each
 // disc moves once all its pairs are done. A pair belongs to its first disc i.
 // Pairs reaching past `end` come first, before the barrier (their second disc
-// belongs to the next thread, which moves it after the barrier); then one pass
-// evaluates the pairs of disc k, gathers k's load and moves it, so that the
-// results are read while still in cache. Called inside the parallel region.
+// belongs to the next thread, which moves it after the barrier). Then, block
+// by block, the block's other pairs are evaluated and its discs gather their
+// loads and move, so that the results are read back while still in cache (a
+// pair's second disc is in this block or a later one, so it has not moved).
+// Called inside the parallel region.
 void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tally,
                             const std::vector<Box>& tool_boxes, double r_max_m) {
     tally.failures.clear();
