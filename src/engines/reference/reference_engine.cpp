@@ -76,6 +76,7 @@ void ReferenceEngine::update_neighbours(bool force) {
     const Discs& d = world_.discs;
     if (list_.update(d, force)) {
         results_.resize(list_.pairs().size());
+        r_max_m_ = d.size() ? *std::max_element(d.r_m.begin(), d.r_m.end()) : 0.0;
         rigid_.rebuild(scenario_.bin, d, world_.tools, wall_es_, tool_es_);
     } else if (rigid_.tools_moved_too_far(world_.tools)) {
         rigid_.rebuild_tools(d, world_.tools, tool_es_);
@@ -88,16 +89,15 @@ void ReferenceEngine::step() {
     update_neighbours();
     clear_tool_loads(world_);
     const Discs& d = world_.discs;
-    const double r_max_m = d.size() ? *std::max_element(d.r_m.begin(), d.r_m.end()) : 0.0;
-    std::vector<Box> tool_boxes;
-    for (const Tool& tool : world_.tools) tool_boxes.push_back(tool_box(tool));
+    tool_boxes_.resize(world_.tools.size());
+    for (std::size_t t = 0; t < world_.tools.size(); ++t) tool_boxes_[t] = tool_box(world_.tools[t]);
     tallies_.resize(static_cast<std::size_t>(omp_get_max_threads()));
 
 #pragma omp parallel
     {
         const auto threads = static_cast<std::size_t>(omp_get_num_threads());
         const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-        sweep(d.size() * thread / threads, d.size() * (thread + 1) / threads, tallies_[thread], tool_boxes, r_max_m);
+        sweep(d.size() * thread / threads, d.size() * (thread + 1) / threads, tallies_[thread]);
     }
     record_failures();
     sum_tool_loads();
@@ -135,8 +135,7 @@ void ReferenceEngine::step() {
 // loads and move, so that the results are read back while still in cache (a
 // pair's second disc is in this block or a later one, so it has not moved).
 // Called inside the parallel region.
-void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tally,
-                            const std::vector<Box>& tool_boxes, double r_max_m) {
+void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tally) {
     tally.failures.clear();
     tally.touching_pairs = 0;
     const std::vector<PairEntry>& pairs = list_.pairs();
@@ -149,7 +148,7 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
         const std::size_t block_end = std::min(end, block + kSweepBlock);
         for (std::size_t p = list_.first_pair(block); p < list_.first_pair(block_end); ++p)
             if (!reaches_past_end(p)) evaluate_pair(p, tally);
-        for (std::size_t k = block; k < block_end; ++k) load_and_move_disc(k, tool_boxes, r_max_m);
+        for (std::size_t k = block; k < block_end; ++k) load_and_move_disc(k);
     }
 }
 
@@ -166,7 +165,7 @@ void ReferenceEngine::record_failures() {
 
 // Disc k: its load in the serial order (body, pairs by the other disc's
 // index, walls, tools), then the semi-implicit update.
-void ReferenceEngine::load_and_move_disc(std::size_t k, const std::vector<Box>& tool_boxes, double r_max_m) {
+void ReferenceEngine::load_and_move_disc(std::size_t k) {
     Discs& d = world_.discs;
     const double r = d.r_m[k];
     LoadSum sum;
@@ -208,7 +207,7 @@ void ReferenceEngine::load_and_move_disc(std::size_t k, const std::vector<Box>& 
         const Tool& tool = world_.tools[t];
         const Vec2 c = d.position(k);
         const std::optional<SurfaceContact> s =
-            tool_boxes[t].near(c, r_max_m) ? tool_surface(tool, c, r) : std::nullopt;
+            tool_boxes_[t].near(c, r_max_m_) ? tool_surface(tool, c, r) : std::nullopt;
         if (!s) {
             tool_es_[t][k] = 0.0;
             continue;

@@ -72,10 +72,9 @@ private:
     // and the rigid lists with it; sizes the per-step buffers.
     void update_neighbours(bool force = false);
     struct ThreadTally;
-    void sweep(std::size_t first_disc, std::size_t end_disc, ThreadTally& tally, const std::vector<Box>& tool_boxes,
-               double r_max_m);
+    void sweep(std::size_t first_disc, std::size_t end_disc, ThreadTally& tally);
     void evaluate_pair(std::size_t p, ThreadTally& tally);
-    void load_and_move_disc(std::size_t k, const std::vector<Box>& tool_boxes, double r_max_m);
+    void load_and_move_disc(std::size_t k);
     void record_failures();
     void sum_tool_loads();
     void link_bonds_to_pairs();
@@ -92,6 +91,8 @@ private:
     NeighbourList list_;
     RigidNeighbours rigid_;
     PairResults results_;
+    double r_max_m_ = 0.0;         // largest radius, found when the pair list is rebuilt
+    std::vector<Box> tool_boxes_;  // each tool's bounding box this step
     double normal_dashpot_Ns_per_m_[3] = {}, tangential_dashpot_Ns_per_m_[2] = {};
     std::vector<std::vector<ToolShare>> tool_shares_;
     // Per thread: the failures found this step (recorded once the pair loop
