@@ -27,8 +27,7 @@ bool DiscLoads::add_disc_pair(const bonds::LawParams& law, const Discs& d, bonds
     ContactOutcome c;
     if (!evaluate_disc_pair(law, d, i, j, intact, es_N, dt_s, c)) return false;
     if (c.force.failed != bonds::FailureMode::none) table.record_failure(bond, c.force.failed, time_s);
-    add(i, c, c.load.force_on_i_N, c.load.torque_i_Nm, d.r_m[i]);
-    add(j, c, -1.0 * c.load.force_on_i_N, c.load.torque_j_Nm, -d.r_m[j]);
+    add_pair_load(sums_[i], sums_[j], implicit_, c, d.r_m[i], d.r_m[j]);
     return c.touching;
 }
 

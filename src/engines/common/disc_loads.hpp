@@ -57,6 +57,36 @@ struct ContactOutcome {
     bool touching = false;  // overlap > 0
 };
 
+// A disc pair's load on both discs: what add_contact_load adds to each (disc j
+// with the opposite force and the lever -r_j), with the dashpot products formed
+// once for the two. Every sum gets the same terms in the same order, so the
+// bits are those of two add_contact_load calls.
+inline void add_pair_load(LoadSum& si, LoadSum& sj, bool implicit, const ContactOutcome& c, double ri_m,
+                          double rj_m) {
+    const Vec2 f = c.load.force_on_i_N;
+    si.fx_N += f.x;
+    si.fy_N += f.y;
+    si.torque_Nm += c.load.torque_i_Nm;
+    sj.fx_N -= f.x;
+    sj.fy_N -= f.y;
+    sj.torque_Nm += c.load.torque_j_Nm;
+    if (!implicit) return;
+    const Vec2 n = c.frame.n, t = c.frame.t;
+    const double cn = c.force.cn_Ns_per_m, cs = c.force.cs_Ns_per_m;
+    // bonds::add_normal_dashpot, then bonds::add_tangential_dashpot, term by term.
+    const double nxx = cn * n.x * n.x, nxy = cn * n.x * n.y, nyy = cn * n.y * n.y;
+    const double txx = cs * t.x * t.x, txy = cs * t.x * t.y, tyy = cs * t.y * t.y;
+    const double ctx = cs * t.x, cty = cs * t.y;
+    bonds::DampingMatrix& di = si.damping;
+    bonds::DampingMatrix& dj = sj.damping;
+    di.xx += nxx, di.xy += nxy, di.yy += nyy;
+    dj.xx += nxx, dj.xy += nxy, dj.yy += nyy;
+    di.xx += txx, di.xy += txy, di.yy += tyy;
+    dj.xx += txx, dj.xy += txy, dj.yy += tyy;
+    di.xw += ctx * ri_m, di.yw += cty * ri_m, di.ww += cs * ri_m * ri_m;
+    dj.xw -= ctx * rj_m, dj.yw -= cty * rj_m, dj.ww += cs * rj_m * rj_m;  // lever -r_j
+}
+
 // Disc i against disc j, bonded (intact) or not; `intact` turns false and
 // force.failed names the mode on the step the bond breaks. Empty when the
 // pair is apart and unbonded (its history is then cleared).

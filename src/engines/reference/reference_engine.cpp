@@ -15,10 +15,6 @@ namespace {
 // Verlet skin: a quarter of the smallest diameter. The results do not depend
 // on it (a test); on the paper bed half or twice this runs at the same speed
 // (docs/performance.md).
-// Discs per block of the sweep: the block's pair results (33 B a pair, ~3
-// pairs a disc) stay in the L2 cache until the block's discs gather them.
-constexpr std::size_t kSweepBlock = 256;
-
 double skin_for(const Discs& discs) {
     if (discs.size() == 0) return 1e-3;
     return 0.5 * *std::min_element(discs.r_m.begin(), discs.r_m.end());
@@ -76,6 +72,7 @@ void ReferenceEngine::update_neighbours(bool force) {
     const Discs& d = world_.discs;
     if (list_.update(d, force)) {
         results_.resize(list_.pairs().size());
+        sums_.resize(d.size());
         r_max_m_ = d.size() ? *std::max_element(d.r_m.begin(), d.r_m.end()) : 0.0;
         rigid_.rebuild(scenario_.bin, d, world_.tools, wall_es_, tool_es_);
     } else if (rigid_.tools_moved_too_far(world_.tools)) {
@@ -104,9 +101,62 @@ void ReferenceEngine::step() {
     advance_tools_and_clock(world_, dt_s_, tools_frozen_);
 }
 
-// The law for one listed pair (eqs. 1-10); the pair writes only its own
-// history and result.
-[[gnu::always_inline]] inline void ReferenceEngine::evaluate_pair(std::size_t p, ThreadTally& tally) {
+// One thread's share of a step: the discs [first, end). Every pair is
+// evaluated while both its discs are still where the step began, and adds its
+// load to both; a disc moves once all its pairs are in. A pair belongs to its
+// first disc i. Pairs reaching past `end` (their second disc belongs to a later
+// thread) are evaluated first and kept, before the barrier; after it, each
+// thread starts its discs' sums with what those pairs gave them. Then disc by
+// disc in ascending order: its pairs (k, j) are evaluated and added to k and j,
+// and k, whose pairs with lower discs came in earlier, gets its walls and
+// tools and moves. So every disc's sum runs body, pairs in ascending order of
+// the other disc, walls, tools: the order of a plain serial loop.
+// Called inside the parallel region.
+void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tally) {
+    tally.failures.clear();
+    tally.touching_pairs = 0;
+    const std::vector<PairEntry>& pairs = list_.pairs();
+    const Discs& d = world_.discs;
+    const auto reaches_past_end = [&](std::size_t p) { return static_cast<std::size_t>(pairs[p].j) >= end; };
+    for (std::size_t k = first; k < end; ++k) {
+        for (std::size_t p = list_.first_pair(k + 1); p-- > list_.first_pair(k) && reaches_past_end(p);)
+            keep_pair(p, tally);
+        sums_[k] = LoadSum{};
+        add_body_load(sums_[k], d.m_kg[k], d.inertia_kgm2[k], d.velocity(k), d.w_rad_per_s[k], gravity_m_per_s2_,
+                      global_damping_per_s_);
+    }
+#pragma omp barrier
+    for (std::size_t k = first; k < end; ++k)
+        for (const std::int32_t e : list_.pairs_of(k)) {
+            if (!(e & 1) || static_cast<std::size_t>(pairs[e >> 1].i) >= first) break;
+            add_kept_pair(sums_[k], e, d.r_m[k]);
+        }
+    for (std::size_t k = first; k < end; ++k) {
+        for (std::size_t p = list_.first_pair(k); p < list_.first_pair(k + 1); ++p) {
+            if (reaches_past_end(p))
+                add_kept_pair(sums_[k], static_cast<std::int32_t>(p << 1), d.r_m[k]);
+            else
+                add_pair(p, tally);
+        }
+        add_rigid_loads(k, sums_[k]);
+        move_disc(k, sums_[k]);
+    }
+}
+
+// The law for pair p (eqs. 1-10), added to both its discs' sums.
+[[gnu::always_inline]] inline void ReferenceEngine::add_pair(std::size_t p, ThreadTally& tally) {
+    PairEntry& pair = list_.pairs()[p];
+    bool intact = pair.bond >= 0 && world_.bonds.intact(pair.bond);
+    ContactOutcome c;
+    const Discs& d = world_.discs;
+    if (!evaluate_disc_pair(soil_, d, pair.i, pair.j, intact, pair.es_N, dt_s_, c)) return;
+    if (c.force.failed != bonds::FailureMode::none) tally.failures.emplace_back(pair.bond, c.force.failed);
+    if (c.touching) ++tally.touching_pairs;
+    add_pair_load(sums_[pair.i], sums_[pair.j], implicit_damping_, c, d.r_m[pair.i], d.r_m[pair.j]);
+}
+
+// The law for pair p, kept in results_ until its discs' threads add it.
+void ReferenceEngine::keep_pair(std::size_t p, ThreadTally& tally) {
     PairEntry& pair = list_.pairs()[p];
     bool intact = pair.bond >= 0 && world_.bonds.intact(pair.bond);
     ContactOutcome c;
@@ -126,30 +176,20 @@ void ReferenceEngine::step() {
                                                      (c.force.cs_Ns_per_m == 0.0 ? 0 : 4));
 }
 
-// One thread's share of a step: the discs [first, end). Every pair is
-// evaluated while both its discs are still where the step began, and each
-// disc moves once all its pairs are done. A pair belongs to its first disc i.
-// Pairs reaching past `end` come first, before the barrier (their second disc
-// belongs to the next thread, which moves it after the barrier). Then, block
-// by block, the block's other pairs are evaluated and its discs gather their
-// loads and move, so that the results are read back while still in cache (a
-// pair's second disc is in this block or a later one, so it has not moved).
-// Called inside the parallel region.
-void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tally) {
-    tally.failures.clear();
-    tally.touching_pairs = 0;
-    const std::vector<PairEntry>& pairs = list_.pairs();
-    const auto reaches_past_end = [&](std::size_t p) { return static_cast<std::size_t>(pairs[p].j) >= end; };
-    for (std::size_t k = first; k < end; ++k)
-        for (std::size_t p = list_.first_pair(k + 1); p-- > list_.first_pair(k) && reaches_past_end(p);)
-            evaluate_pair(p, tally);
-#pragma omp barrier
-    for (std::size_t block = first; block < end; block += kSweepBlock) {
-        const std::size_t block_end = std::min(end, block + kSweepBlock);
-        for (std::size_t p = list_.first_pair(block); p < list_.first_pair(block_end); ++p)
-            if (!reaches_past_end(p)) evaluate_pair(p, tally);
-        for (std::size_t k = block; k < block_end; ++k) load_and_move_disc(k);
-    }
+// A kept pair's share for one of its discs (radius r_m): incidence entry e
+// names the pair, and whether the disc is its second disc j.
+void ReferenceEngine::add_kept_pair(LoadSum& sum, std::int32_t e, double r_m) const {
+    const auto p = static_cast<std::size_t>(e >> 1);
+    // Disc j of a pair gets the opposite force and the lever -r (contact_law.hpp).
+    const double side = (e & 1) ? -1.0 : 1.0;
+    bonds::PairForce f;
+    f.fn_N = results_.fn_N[p];
+    f.fs_N = results_.fs_N[p];
+    const Vec2 n{results_.nx[p], results_.ny[p]};
+    const bonds::PairLoad load = bonds::pair_load({n, perp(n)}, f, r_m, r_m);
+    const std::uint8_t code = results_.dashpots[p];
+    add_contact_load(sum, implicit_damping_, n, normal_dashpot_Ns_per_m_[code & 3],
+                     tangential_dashpot_Ns_per_m_[code >> 2], side * load.force_on_i_N, load.torque_i_Nm, side * r_m);
 }
 
 // Failures are recorded once the step is over, so that no thread reads a
@@ -163,28 +203,10 @@ void ReferenceEngine::record_failures() {
     }
 }
 
-// Disc k: its load in the serial order (body, pairs by the other disc's
-// index, walls, tools), then the semi-implicit update.
-void ReferenceEngine::load_and_move_disc(std::size_t k) {
-    Discs& d = world_.discs;
+// Disc k's walls and tools, after its pairs.
+void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
+    const Discs& d = world_.discs;
     const double r = d.r_m[k];
-    LoadSum sum;
-    add_body_load(sum, d.m_kg[k], d.inertia_kgm2[k], d.velocity(k), d.w_rad_per_s[k], gravity_m_per_s2_,
-                  global_damping_per_s_);
-    for (const std::int32_t e : list_.pairs_of(k)) {
-        const auto p = static_cast<std::size_t>(e >> 1);
-        // Disc j of a pair gets the opposite force and the lever -r (contact_law.hpp).
-        const double side = (e & 1) ? -1.0 : 1.0;
-        bonds::PairForce f;
-        f.fn_N = results_.fn_N[p];
-        f.fs_N = results_.fs_N[p];
-        const Vec2 n{results_.nx[p], results_.ny[p]};
-        const bonds::PairLoad load = bonds::pair_load({n, perp(n)}, f, r, r);
-        const std::uint8_t code = results_.dashpots[p];
-        add_contact_load(sum, implicit_damping_, n, normal_dashpot_Ns_per_m_[code & 3],
-                         tangential_dashpot_Ns_per_m_[code >> 2], side * load.force_on_i_N, load.torque_i_Nm,
-                         side * r);
-    }
     if (rigid_.near_wall(k)) {
         const auto walls = wall_surfaces(scenario_.bin, d.position(k));
         for (int w = 0; w < kWallCount; ++w) {
@@ -218,7 +240,11 @@ void ReferenceEngine::load_and_move_disc(std::size_t k) {
                          o.load.force_on_i_N, o.load.torque_i_Nm, r);
         share = {tool_reaction(c, r, *s, o.load, tool.offset_m), 1};
     }
+}
 
+// The semi-implicit update of disc k from its complete load.
+void ReferenceEngine::move_disc(std::size_t k, const LoadSum& sum) {
+    Discs& d = world_.discs;
     d.fx_N[k] = sum.fx_N;
     d.fy_N[k] = sum.fy_N;
     d.torque_Nm[k] = sum.torque_Nm;

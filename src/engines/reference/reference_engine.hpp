@@ -73,8 +73,11 @@ private:
     void update_neighbours(bool force = false);
     struct ThreadTally;
     void sweep(std::size_t first_disc, std::size_t end_disc, ThreadTally& tally);
-    void evaluate_pair(std::size_t p, ThreadTally& tally);
-    void load_and_move_disc(std::size_t k);
+    void add_pair(std::size_t p, ThreadTally& tally);
+    void keep_pair(std::size_t p, ThreadTally& tally);
+    void add_kept_pair(LoadSum& sum, std::int32_t incidence_entry, double r_m) const;
+    void add_rigid_loads(std::size_t k, LoadSum& sum);
+    void move_disc(std::size_t k, const LoadSum& sum);
     void record_failures();
     void sum_tool_loads();
     void link_bonds_to_pairs();
@@ -90,14 +93,15 @@ private:
     bool tools_frozen_ = false;
     NeighbourList list_;
     RigidNeighbours rigid_;
-    PairResults results_;
+    PairResults results_;          // only pairs whose discs belong to two threads
+    std::vector<LoadSum> sums_;    // each disc's load this step
     double r_max_m_ = 0.0;         // largest radius, found when the pair list is rebuilt
     std::vector<Box> tool_boxes_;  // each tool's bounding box this step
     double normal_dashpot_Ns_per_m_[3] = {}, tangential_dashpot_Ns_per_m_[2] = {};
     std::vector<std::vector<ToolShare>> tool_shares_;
     // Per thread: the failures found this step (recorded once the pair loop
     // ends) and the touching pairs counted.
-    struct ThreadTally {
+    struct alignas(64) ThreadTally {  // a cache line each: the threads write theirs all step
         std::vector<std::pair<std::int32_t, bonds::FailureMode>> failures;
         std::size_t touching_pairs = 0;
     };
