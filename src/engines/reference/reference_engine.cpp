@@ -15,6 +15,9 @@ namespace {
 // Verlet skin: a quarter of the smallest diameter. The results do not depend
 // on it (a test); on the paper bed half or twice this runs at the same speed
 // (docs/performance.md).
+// Discs that move together: their update runs several at a time.
+constexpr std::size_t kMoveBlock = 256;
+
 double skin_for(const Discs& discs) {
     if (discs.size() == 0) return 1e-3;
     return 0.5 * *std::min_element(discs.r_m.begin(), discs.r_m.end());
@@ -107,10 +110,11 @@ void ReferenceEngine::step() {
 // first disc i. Pairs reaching past `end` (their second disc belongs to a later
 // thread) are evaluated first and kept, before the barrier; after it, each
 // thread starts its discs' sums with what those pairs gave them. Then disc by
-// disc in ascending order: its pairs (k, j) are evaluated and added to k and j,
-// and k, whose pairs with lower discs came in earlier, gets its walls and
-// tools and moves. So every disc's sum runs body, pairs in ascending order of
-// the other disc, walls, tools: the order of a plain serial loop.
+// disc in ascending order: its pairs (k, j) are evaluated and added to k and
+// j; once a block of discs has passed, their pairs are all in (those with
+// lower discs came earlier), so they get their walls and tools and move. Every
+// disc's sum runs body, pairs in ascending order of the other disc, walls,
+// tools: the order of a plain serial loop.
 // Called inside the parallel region.
 void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tally) {
     tally.failures.clear();
@@ -131,15 +135,18 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
             if (!(e & 1) || static_cast<std::size_t>(pairs[e >> 1].i) >= first) break;
             add_kept_pair(sums_[k], e, d.r_m[k]);
         }
-    for (std::size_t k = first; k < end; ++k) {
-        for (std::size_t p = list_.first_pair(k); p < list_.first_pair(k + 1); ++p) {
-            if (reaches_past_end(p))
-                add_kept_pair(sums_[k], static_cast<std::int32_t>(p << 1), d.r_m[k]);
-            else
-                add_pair(p, tally);
-        }
-        add_rigid_loads(k, sums_[k]);
-        move_disc(k, sums_[k]);
+    for (std::size_t block = first; block < end; block += kMoveBlock) {
+        const std::size_t block_end = std::min(end, block + kMoveBlock);
+        for (std::size_t k = block; k < block_end; ++k)
+            for (std::size_t p = list_.first_pair(k); p < list_.first_pair(k + 1); ++p) {
+                if (reaches_past_end(p))
+                    add_kept_pair(sums_[k], static_cast<std::int32_t>(p << 1), d.r_m[k]);
+                else
+                    add_pair(p, tally);
+            }
+        // The block's discs have all their pairs in now.
+        for (std::size_t k = block; k < block_end; ++k) add_rigid_loads(k, sums_[k]);
+        move_discs(block, block_end);
     }
 }
 
@@ -242,22 +249,46 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
     }
 }
 
-// The semi-implicit update of disc k from its complete load.
-void ReferenceEngine::move_disc(std::size_t k, const LoadSum& sum) {
-    Discs& d = world_.discs;
-    d.fx_N[k] = sum.fx_N;
-    d.fy_N[k] = sum.fy_N;
-    d.torque_Nm[k] = sum.torque_Nm;
-    const double dt = dt_s_;
-    if (!d.prescribed[k]) {
-        const bonds::VelocityIncrement du = velocity_increment(d, k, sum, dt);
-        d.vx_m_per_s[k] += du.dvx_m_per_s;
-        d.vy_m_per_s[k] += du.dvy_m_per_s;
-        d.w_rad_per_s[k] += du.dw_rad_per_s;
+// The semi-implicit update of discs [first, end) (at most kMoveBlock) from
+// their complete loads, several discs at a time: the sums are first laid out
+// as arrays, and the update has no branch. Each lane does the scalar
+// operations in the scalar order, so the bits are the same.
+void ReferenceEngine::move_discs(std::size_t first, std::size_t end) {
+    const std::size_t n = end - first;
+    alignas(64) double fx[kMoveBlock], fy[kMoveBlock], torque[kMoveBlock];
+    alignas(64) double xx[kMoveBlock], xy[kMoveBlock], yy[kMoveBlock], xw[kMoveBlock], yw[kMoveBlock],
+        ww[kMoveBlock];
+    for (std::size_t b = 0; b < n; ++b) {
+        const LoadSum& sum = sums_[first + b];
+        fx[b] = sum.fx_N;
+        fy[b] = sum.fy_N;
+        torque[b] = sum.torque_Nm;
+        xx[b] = sum.damping.xx, xy[b] = sum.damping.xy, yy[b] = sum.damping.yy;
+        xw[b] = sum.damping.xw, yw[b] = sum.damping.yw, ww[b] = sum.damping.ww;
     }
-    d.x_m[k] += dt * d.vx_m_per_s[k];
-    d.y_m[k] += dt * d.vy_m_per_s[k];
-    d.angle_rad[k] += dt * d.w_rad_per_s[k];
+    Discs& d = world_.discs;
+    const double* m = d.m_kg.data() + first;
+    const double* inertia = d.inertia_kgm2.data() + first;
+    const std::uint8_t* prescribed = d.prescribed.data() + first;
+    double *vx = d.vx_m_per_s.data() + first, *vy = d.vy_m_per_s.data() + first, *w = d.w_rad_per_s.data() + first;
+    double *x = d.x_m.data() + first, *y = d.y_m.data() + first, *angle = d.angle_rad.data() + first;
+    std::copy_n(fx, n, d.fx_N.data() + first);
+    std::copy_n(fy, n, d.fy_N.data() + first);
+    std::copy_n(torque, n, d.torque_Nm.data() + first);
+    const double dt = dt_s_;
+#pragma omp simd
+    for (std::size_t b = 0; b < n; ++b) {
+        const bonds::DampingMatrix damping{xx[b], xy[b], yy[b], xw[b], yw[b], ww[b]};
+        const bonds::VelocityIncrement du =
+            bonds::implicit_increment(m[b], inertia[b], damping, fx[b], fy[b], torque[b], dt);
+        const bool held = prescribed[b] != 0;  // keeps its velocity
+        vx[b] = held ? vx[b] : vx[b] + du.dvx_m_per_s;
+        vy[b] = held ? vy[b] : vy[b] + du.dvy_m_per_s;
+        w[b] = held ? w[b] : w[b] + du.dw_rad_per_s;
+        x[b] += dt * vx[b];
+        y[b] += dt * vy[b];
+        angle[b] += dt * w[b];
+    }
 }
 
 // The tools' loads, summed over their discs in ascending order, whatever the threads.

@@ -77,7 +77,7 @@ private:
     void keep_pair(std::size_t p, ThreadTally& tally);
     void add_kept_pair(LoadSum& sum, std::int32_t incidence_entry, double r_m) const;
     void add_rigid_loads(std::size_t k, LoadSum& sum);
-    void move_disc(std::size_t k, const LoadSum& sum);
+    void move_discs(std::size_t first, std::size_t end);
     void record_failures();
     void sum_tool_loads();
     void link_bonds_to_pairs();
