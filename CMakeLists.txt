@@ -98,10 +98,13 @@ set_source_files_properties(src/packing/file_packing.cpp src/pictures/results_fi
                             tests/teaching/beam_demo_test.cpp tests/teaching/soil_demos_test.cpp
                             tests/teaching/tutorial_pages_test.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
+# The kernels: sqrt need not set errno (it never sees a negative), so that
+# loops over pairs can run several at once; the results are the same bits.
+set(SOILBIN_KERNEL_SOURCES src/engines/reference/reference_engine.cpp src/engines/reference/neighbour_list.cpp
+    src/engines/reference/rigid_neighbours.cpp src/engines/common/disc_loads.cpp)
+set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno)
 if(SOILBIN_NATIVE)
-  set_property(SOURCE src/engines/reference/reference_engine.cpp src/engines/reference/neighbour_list.cpp
-               src/engines/reference/rigid_neighbours.cpp src/engines/common/disc_loads.cpp
-               APPEND PROPERTY COMPILE_OPTIONS -march=native)
+  set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -march=native)
 endif()
 # The viewer's page (src/viewer/page/) compiled in as string constants; editing
 # a page file re-runs CMake, which regenerates the header.

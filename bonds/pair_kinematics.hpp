@@ -15,20 +15,28 @@ struct ContactFrame {
     Vec2 t{};  // perp(n)
 };
 
+// A disc pair's frame and kinematics.
+struct DiscPairKinematics {
+    ContactFrame frame;
+    PairKinematics kin;
+};
+
 // Disc i and disc j. `distance_m` is |x_j - x_i| (> 0), computed by the caller
-// that already has it from the neighbour test.
-inline PairKinematics disc_disc_kinematics(Vec2 xi, Vec2 xj, Vec2 vi, Vec2 vj, double wi, double wj,
-                                           double ri, double rj, double distance_m,
-                                           ContactFrame& frame) {
+// that already has it from the neighbour test. (Returned by value, with no
+// reference out, so that loops over many pairs can run several at once.)
+inline DiscPairKinematics disc_disc_kinematics(Vec2 xi, Vec2 xj, Vec2 vi, Vec2 vj, double wi, double wj, double ri,
+                                               double rj, double distance_m) {
+    DiscPairKinematics out;
+    ContactFrame& frame = out.frame;
     frame.n = (1.0 / distance_m) * (xj - xi);
     frame.t = perp(frame.n);
     const Vec2 dv = vj - vi;
-    PairKinematics k;
+    PairKinematics& k = out.kin;
     k.sum_radii_m = ri + rj;
     k.delta_m = ri + rj - distance_m;                     // eq. 1's overlap term
     k.vn_m_per_s = dot(dv, frame.n);
     k.vt_m_per_s = dot(dv, frame.t) - (wi * ri + wj * rj);
-    return k;
+    return out;
 }
 
 // Disc i against a rigid surface (wall or tool) that translates at v_body.

@@ -87,6 +87,24 @@ inline void add_pair_load(LoadSum& si, LoadSum& sj, bool implicit, const Contact
     dj.xw -= ctx * rj_m, dj.yw -= cty * rj_m, dj.ww += cs * rj_m * rj_m;  // lever -r_j
 }
 
+// A pair that is apart (centres at dist_sq_m2 squared) and not bonded: no
+// force, and its history is cleared.
+inline bool apart_and_unbonded(bool intact, double dist_sq_m2, double sum_radii_m, double& es_N) {
+    if (intact || dist_sq_m2 < sum_radii_m * sum_radii_m) return false;
+    es_N = 0.0;
+    return true;
+}
+
+// The law on a disc pair's kinematics, and its load on disc i.
+inline void disc_pair_outcome(const bonds::LawParams& law, const bonds::PairKinematics& kin,
+                              const bonds::ContactFrame& frame, double ri_m, double rj_m, bool& intact, double& es_N,
+                              double dt_s, ContactOutcome& out) {
+    out.frame = frame;
+    out.force = bonds::pair_force(law, kin, dt_s, es_N, intact);
+    out.load = bonds::pair_load(frame, out.force, ri_m, rj_m);
+    out.touching = kin.delta_m > 0.0;
+}
+
 // Disc i against disc j, bonded (intact) or not; `intact` turns false and
 // force.failed names the mode on the step the bond breaks. Empty when the
 // pair is apart and unbonded (its history is then cleared).
@@ -94,17 +112,11 @@ inline bool evaluate_disc_pair(const bonds::LawParams& law, const Discs& d, std:
                                bool& intact, double& es_N, double dt_s, ContactOutcome& out) {
     const double dx = d.x_m[j] - d.x_m[i], dy = d.y_m[j] - d.y_m[i];
     const double dist_sq = dx * dx + dy * dy;
-    const double sum_r = d.r_m[i] + d.r_m[j];
-    if (!intact && dist_sq >= sum_r * sum_r) {
-        es_N = 0.0;  // apart and unbonded: no force, no history
-        return false;
-    }
-    const bonds::PairKinematics kin =
+    if (apart_and_unbonded(intact, dist_sq, d.r_m[i] + d.r_m[j], es_N)) return false;
+    const bonds::DiscPairKinematics k =
         bonds::disc_disc_kinematics(d.position(i), d.position(j), d.velocity(i), d.velocity(j), d.w_rad_per_s[i],
-                                    d.w_rad_per_s[j], d.r_m[i], d.r_m[j], std::sqrt(dist_sq), out.frame);
-    out.force = bonds::pair_force(law, kin, dt_s, es_N, intact);
-    out.load = bonds::pair_load(out.frame, out.force, d.r_m[i], d.r_m[j]);
-    out.touching = kin.delta_m > 0.0;
+                                    d.w_rad_per_s[j], d.r_m[i], d.r_m[j], std::sqrt(dist_sq));
+    disc_pair_outcome(law, k.kin, k.frame, d.r_m[i], d.r_m[j], intact, es_N, dt_s, out);
     return true;
 }
 

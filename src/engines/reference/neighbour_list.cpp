@@ -97,6 +97,9 @@ void NeighbourList::rebuild(const Discs& d) {
 }
 
 void NeighbourList::build_incidence(std::size_t n) {
+    first_disc_.resize(pairs_.size());
+    second_disc_.resize(pairs_.size());
+    for (std::size_t p = 0; p < pairs_.size(); ++p) first_disc_[p] = pairs_[p].i, second_disc_[p] = pairs_[p].j;
     // Counting sort: for each disc, first the pairs where it is j (in
     // ascending i, as the pair list is sorted by i), then those where it is i.
     incidence_start_.assign(n + 1, 0);

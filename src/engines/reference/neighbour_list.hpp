@@ -36,6 +36,9 @@ public:
         return {incidence_.data() + incidence_start_[k], incidence_.data() + incidence_start_[k + 1]};
     }
     const std::vector<PairEntry>& pairs() const { return pairs_; }
+    // The pairs' discs as two flat arrays (for loops that run several pairs at once).
+    const std::int32_t* first_discs() const { return first_disc_.data(); }
+    const std::int32_t* second_discs() const { return second_disc_.data(); }
     double skin_m() const { return skin_m_; }
     std::int64_t builds() const { return builds_; }
 
@@ -49,6 +52,7 @@ private:
     std::vector<double> x_at_build_, y_at_build_;
     std::vector<std::int32_t> cell_start_, cell_discs_, candidates_;
     std::vector<std::int32_t> incidence_start_, incidence_, fill_, first_pair_;
+    std::vector<std::int32_t> first_disc_, second_disc_;
     std::int64_t builds_ = 0;
 };
 

@@ -16,7 +16,7 @@ namespace {
 // on it (a test); on the paper bed half or twice this runs at the same speed
 // (docs/performance.md).
 // Discs that move together: their update runs several at a time.
-constexpr std::size_t kMoveBlock = 256;
+constexpr std::size_t kMoveBlock = 64;
 
 double skin_for(const Discs& discs) {
     if (discs.size() == 0) return 1e-3;
@@ -92,6 +92,7 @@ void ReferenceEngine::step() {
     tool_boxes_.resize(world_.tools.size());
     for (std::size_t t = 0; t < world_.tools.size(); ++t) tool_boxes_[t] = tool_box(world_.tools[t]);
     tallies_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    kinematics_.resize(tallies_.size());
 
 #pragma omp parallel
     {
@@ -135,31 +136,77 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
             if (!(e & 1) || static_cast<std::size_t>(pairs[e >> 1].i) >= first) break;
             add_kept_pair(sums_[k], e, d.r_m[k]);
         }
+    PairKinematicsBlock& kinematics = kinematics_[static_cast<std::size_t>(omp_get_thread_num())];
     for (std::size_t block = first; block < end; block += kMoveBlock) {
         const std::size_t block_end = std::min(end, block + kMoveBlock);
-        for (std::size_t k = block; k < block_end; ++k)
+        const std::size_t block_pair = list_.first_pair(block);
+        find_kinematics(block_pair, list_.first_pair(block_end), end, kinematics);
+        for (std::size_t k = block; k < block_end; ++k) {
+            LoadSum sum = sums_[k];  // k's own pairs come next; held here, as no other disc is k
             for (std::size_t p = list_.first_pair(k); p < list_.first_pair(k + 1); ++p) {
                 if (reaches_past_end(p))
-                    add_kept_pair(sums_[k], static_cast<std::int32_t>(p << 1), d.r_m[k]);
+                    add_kept_pair(sum, static_cast<std::int32_t>(p << 1), d.r_m[k]);
                 else
-                    add_pair(p, tally);
+                    add_pair(p, kinematics, p - block_pair, sum, tally);
             }
+            sums_[k] = sum;
+        }
         // The block's discs have all their pairs in now.
         for (std::size_t k = block; k < block_end; ++k) add_rigid_loads(k, sums_[k]);
         move_discs(block, block_end);
     }
 }
 
-// The law for pair p (eqs. 1-10), added to both its discs' sums.
-[[gnu::always_inline]] inline void ReferenceEngine::add_pair(std::size_t p, ThreadTally& tally) {
+// The kinematics of pairs [first_pair, end_pair) (bonds::disc_disc_kinematics),
+// several pairs at a time: no branch, so the lanes run the scalar operations
+// and give the same bits. A pair reaching past end_disc was done before the
+// barrier, and its second disc may be moving: it reads its first disc twice
+// instead, and its lane is not used.
+void ReferenceEngine::find_kinematics(std::size_t first_pair, std::size_t end_pair, std::size_t end_disc,
+                                      PairKinematicsBlock& block) const {
+    const std::size_t n = end_pair - first_pair;
+    block.reserve(n);
+    const Discs& d = world_.discs;
+    const double *x = d.x_m.data(), *y = d.y_m.data(), *vx = d.vx_m_per_s.data(), *vy = d.vy_m_per_s.data();
+    const double *w = d.w_rad_per_s.data(), *r = d.r_m.data();
+    const std::int32_t* first = list_.first_discs() + first_pair;
+    const std::int32_t* second = list_.second_discs() + first_pair;
+    double *nx = block.nx.data(), *ny = block.ny.data(), *delta = block.delta_m.data();
+    double *vn = block.vn_m_per_s.data(), *vt = block.vt_m_per_s.data();
+    double *sum_r = block.sum_radii_m.data(), *dist_sq = block.dist_sq_m2.data();
+#pragma omp simd
+    for (std::size_t q = 0; q < n; ++q) {
+        const std::int32_t i = first[q];
+        const std::int32_t j = static_cast<std::size_t>(second[q]) < end_disc ? second[q] : i;
+        const double dx = x[j] - x[i], dy = y[j] - y[i];
+        dist_sq[q] = dx * dx + dy * dy;
+        const bonds::DiscPairKinematics k = bonds::disc_disc_kinematics(
+            {x[i], y[i]}, {x[j], y[j]}, {vx[i], vy[i]}, {vx[j], vy[j]}, w[i], w[j], r[i], r[j], std::sqrt(dist_sq[q]));
+        nx[q] = k.frame.n.x;
+        ny[q] = k.frame.n.y;
+        delta[q] = k.kin.delta_m;
+        vn[q] = k.kin.vn_m_per_s;
+        vt[q] = k.kin.vt_m_per_s;
+        sum_r[q] = k.kin.sum_radii_m;
+    }
+}
+
+// The law for pair p (eqs. 1-10) from its kinematics (entry q of the block),
+// added to both its discs' sums: sum_i, held by the caller, and disc j's.
+[[gnu::always_inline]] inline void ReferenceEngine::add_pair(std::size_t p, const PairKinematicsBlock& block,
+                                                             std::size_t q, LoadSum& sum_i, ThreadTally& tally) {
     PairEntry& pair = list_.pairs()[p];
     bool intact = pair.bond >= 0 && world_.bonds.intact(pair.bond);
-    ContactOutcome c;
+    if (apart_and_unbonded(intact, block.dist_sq_m2[q], block.sum_radii_m[q], pair.es_N)) return;
+    const Vec2 n{block.nx[q], block.ny[q]};
+    const bonds::PairKinematics kin{block.delta_m[q], block.sum_radii_m[q], block.vn_m_per_s[q],
+                                    block.vt_m_per_s[q]};
     const Discs& d = world_.discs;
-    if (!evaluate_disc_pair(soil_, d, pair.i, pair.j, intact, pair.es_N, dt_s_, c)) return;
+    ContactOutcome c;
+    disc_pair_outcome(soil_, kin, {n, perp(n)}, d.r_m[pair.i], d.r_m[pair.j], intact, pair.es_N, dt_s_, c);
     if (c.force.failed != bonds::FailureMode::none) tally.failures.emplace_back(pair.bond, c.force.failed);
     if (c.touching) ++tally.touching_pairs;
-    add_pair_load(sums_[pair.i], sums_[pair.j], implicit_damping_, c, d.r_m[pair.i], d.r_m[pair.j]);
+    add_pair_load(sum_i, sums_[pair.j], implicit_damping_, c, d.r_m[pair.i], d.r_m[pair.j]);
 }
 
 // The law for pair p, kept in results_ until its discs' threads add it.
