@@ -28,8 +28,10 @@ void NeighbourList::rebuild(const Discs& d) {
     x_at_build_ = d.x_m;
     y_at_build_ = d.y_m;
     scratch_.clear();
+    scratch_es_N_.clear();
     if (n == 0) {
         pairs_.swap(scratch_);
+        es_N_.swap(scratch_es_N_);
         build_incidence(0);
         return;
     }
@@ -80,19 +82,22 @@ void NeighbourList::rebuild(const Discs& d) {
         }
         std::sort(candidates_.begin(), candidates_.end());
         for (const std::int32_t j : candidates_) {
-            PairEntry entry{static_cast<std::int32_t>(i), j, -1, 0.0};
+            PairEntry entry{static_cast<std::int32_t>(i), j, -1};
+            double es_N = 0.0;
             // Carry the history of a pair that was already listed.
             while (old < pairs_.size() &&
                    (pairs_[old].i < entry.i || (pairs_[old].i == entry.i && pairs_[old].j < j)))
                 ++old;
             if (old < pairs_.size() && pairs_[old].i == entry.i && pairs_[old].j == j) {
                 entry.bond = pairs_[old].bond;
-                entry.es_N = pairs_[old].es_N;
+                es_N = es_N_[old];
             }
             scratch_.push_back(entry);
+            scratch_es_N_.push_back(es_N);
         }
     }
     pairs_.swap(scratch_);
+    es_N_.swap(scratch_es_N_);
     build_incidence(n);
 }
 

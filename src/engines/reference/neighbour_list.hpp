@@ -1,8 +1,9 @@
 #pragma once
 // Verlet list of disc pairs for the reference kernel: every pair closer than
 // r_i + r_j + skin, found through a cell grid (O(N)), rebuilt once some disc
-// has moved more than half the skin since the last build. Each entry carries
-// the pair's history (tangential spring, bond index) across rebuilds.
+// has moved more than half the skin since the last build. Each pair carries
+// its history (bond index, and its tangential spring in a flat array beside
+// the list) across rebuilds.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -14,7 +15,6 @@ namespace soilbin::reference {
 struct PairEntry {
     std::int32_t i = 0, j = 0;   // i < j
     std::int32_t bond = -1;      // index in the BondTable, -1 if never bonded
-    double es_N = 0.0;           // tangential spring e_s (eq. 4 history)
 };
 
 class NeighbourList {
@@ -22,11 +22,14 @@ public:
     explicit NeighbourList(double skin_m) : skin_m_(skin_m) {}
 
     // Forgets every pair and its history (after discs were added or removed).
-    void reset() { pairs_.clear(); x_at_build_.clear(); incidence_start_.clear(); }
+    void reset() { pairs_.clear(); es_N_.clear(); x_at_build_.clear(); incidence_start_.clear(); }
     // Rebuilds if needed (or always when forced); returns true if it rebuilt.
     bool update(const Discs& discs, bool force = false);
 
     std::vector<PairEntry>& pairs() { return pairs_; }
+    // Pair p's tangential spring e_s (eq. 4 history), N.
+    std::vector<double>& springs_N() { return es_N_; }
+    const std::vector<double>& springs_N() const { return es_N_; }
     // The pairs of disc k, in ascending order of the other disc (the order in
     // which a loop over the sorted pair list reaches k): entry e names pair
     // e >> 1, with k as its second disc j when e & 1.
@@ -49,6 +52,7 @@ private:
 
     double skin_m_;
     std::vector<PairEntry> pairs_, scratch_;
+    std::vector<double> es_N_, scratch_es_N_;
     std::vector<double> x_at_build_, y_at_build_;
     std::vector<std::int32_t> cell_start_, cell_discs_, candidates_;
     std::vector<std::int32_t> incidence_start_, incidence_, fill_, first_pair_;

@@ -69,12 +69,21 @@ void ReferenceEngine::link_bonds_to_pairs() {
         while (p < pairs.size() && (pairs[p].i < i || (pairs[p].i == i && pairs[p].j < j))) ++p;
         if (p < pairs.size() && pairs[p].i == i && pairs[p].j == j) pairs[p].bond = static_cast<std::int32_t>(b);
     }
+    find_intact_pairs();
+}
+
+void ReferenceEngine::find_intact_pairs() {
+    const auto& pairs = list_.pairs();
+    pair_intact_.resize(pairs.size());
+    for (std::size_t p = 0; p < pairs.size(); ++p)
+        pair_intact_[p] = pairs[p].bond >= 0 && world_.bonds.intact(pairs[p].bond);
 }
 
 void ReferenceEngine::update_neighbours(bool force) {
     const Discs& d = world_.discs;
     if (list_.update(d, force)) {
         results_.resize(list_.pairs().size());
+        find_intact_pairs();
         sums_.resize(d.size());
         r_max_m_ = d.size() ? *std::max_element(d.r_m.begin(), d.r_m.end()) : 0.0;
         rigid_.rebuild(scenario_.bin, d, world_.tools, wall_es_, tool_es_);
@@ -92,7 +101,7 @@ void ReferenceEngine::step() {
     tool_boxes_.resize(world_.tools.size());
     for (std::size_t t = 0; t < world_.tools.size(); ++t) tool_boxes_[t] = tool_box(world_.tools[t]);
     tallies_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-    kinematics_.resize(tallies_.size());
+    pair_blocks_.resize(tallies_.size());
 
 #pragma omp parallel
     {
@@ -136,90 +145,63 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
             if (!(e & 1) || static_cast<std::size_t>(pairs[e >> 1].i) >= first) break;
             add_kept_pair(sums_[k], e, d.r_m[k]);
         }
-    PairKinematicsBlock& kinematics = kinematics_[static_cast<std::size_t>(omp_get_thread_num())];
+    PairBlock& results = pair_blocks_[static_cast<std::size_t>(omp_get_thread_num())];
+    const std::vector<std::int32_t>& near_rigid = rigid_.near_any();
+    auto next_near_rigid = std::lower_bound(near_rigid.begin(), near_rigid.end(), static_cast<std::int32_t>(first));
     for (std::size_t block = first; block < end; block += kMoveBlock) {
         const std::size_t block_end = std::min(end, block + kMoveBlock);
         const std::size_t block_pair = list_.first_pair(block);
-        find_kinematics(block_pair, list_.first_pair(block_end), end, kinematics);
+        evaluate_pair_block(soil_, dt_s_, d, pair_intact_.data(), list_, block_pair, list_.first_pair(block_end),
+                            end, results);
         for (std::size_t k = block; k < block_end; ++k) {
             LoadSum sum = sums_[k];  // k's own pairs come next; held here, as no other disc is k
             for (std::size_t p = list_.first_pair(k); p < list_.first_pair(k + 1); ++p) {
                 if (reaches_past_end(p))
                     add_kept_pair(sum, static_cast<std::int32_t>(p << 1), d.r_m[k]);
                 else
-                    add_pair(p, kinematics, p - block_pair, sum, tally);
+                    add_pair(p, results, p - block_pair, sum, tally);
             }
             sums_[k] = sum;
         }
         // The block's discs have all their pairs in now.
-        for (std::size_t k = block; k < block_end; ++k) add_rigid_loads(k, sums_[k]);
+        for (; next_near_rigid != near_rigid.end() && static_cast<std::size_t>(*next_near_rigid) < block_end;
+             ++next_near_rigid)
+            add_rigid_loads(static_cast<std::size_t>(*next_near_rigid), sums_[*next_near_rigid]);
         move_discs(block, block_end);
     }
 }
 
-// The kinematics of pairs [first_pair, end_pair) (bonds::disc_disc_kinematics),
-// several pairs at a time: no branch, so the lanes run the scalar operations
-// and give the same bits. A pair reaching past end_disc was done before the
-// barrier, and its second disc may be moving: it reads its first disc twice
-// instead, and its lane is not used.
-void ReferenceEngine::find_kinematics(std::size_t first_pair, std::size_t end_pair, std::size_t end_disc,
-                                      PairKinematicsBlock& block) const {
-    const std::size_t n = end_pair - first_pair;
-    block.reserve(n);
-    const Discs& d = world_.discs;
-    const double *x = d.x_m.data(), *y = d.y_m.data(), *vx = d.vx_m_per_s.data(), *vy = d.vy_m_per_s.data();
-    const double *w = d.w_rad_per_s.data(), *r = d.r_m.data();
-    const std::int32_t* first = list_.first_discs() + first_pair;
-    const std::int32_t* second = list_.second_discs() + first_pair;
-    double *nx = block.nx.data(), *ny = block.ny.data(), *delta = block.delta_m.data();
-    double *vn = block.vn_m_per_s.data(), *vt = block.vt_m_per_s.data();
-    double *sum_r = block.sum_radii_m.data(), *dist_sq = block.dist_sq_m2.data();
-#pragma omp simd
-    for (std::size_t q = 0; q < n; ++q) {
-        const std::int32_t i = first[q];
-        const std::int32_t j = static_cast<std::size_t>(second[q]) < end_disc ? second[q] : i;
-        const double dx = x[j] - x[i], dy = y[j] - y[i];
-        dist_sq[q] = dx * dx + dy * dy;
-        const bonds::DiscPairKinematics k = bonds::disc_disc_kinematics(
-            {x[i], y[i]}, {x[j], y[j]}, {vx[i], vy[i]}, {vx[j], vy[j]}, w[i], w[j], r[i], r[j], std::sqrt(dist_sq[q]));
-        nx[q] = k.frame.n.x;
-        ny[q] = k.frame.n.y;
-        delta[q] = k.kin.delta_m;
-        vn[q] = k.kin.vn_m_per_s;
-        vt[q] = k.kin.vt_m_per_s;
-        sum_r[q] = k.kin.sum_radii_m;
-    }
-}
-
-// The law for pair p (eqs. 1-10) from its kinematics (entry q of the block),
-// added to both its discs' sums: sum_i, held by the caller, and disc j's.
-[[gnu::always_inline]] inline void ReferenceEngine::add_pair(std::size_t p, const PairKinematicsBlock& block,
-                                                             std::size_t q, LoadSum& sum_i, ThreadTally& tally) {
-    PairEntry& pair = list_.pairs()[p];
-    bool intact = pair.bond >= 0 && world_.bonds.intact(pair.bond);
-    if (apart_and_unbonded(intact, block.dist_sq_m2[q], block.sum_radii_m[q], pair.es_N)) return;
-    const Vec2 n{block.nx[q], block.ny[q]};
-    const bonds::PairKinematics kin{block.delta_m[q], block.sum_radii_m[q], block.vn_m_per_s[q],
-                                    block.vt_m_per_s[q]};
-    const Discs& d = world_.discs;
+// Pair p (entry q of the block, through the law already), added to both its
+// discs' sums: sum_i, held by the caller, and disc j's.
+[[gnu::always_inline]] inline void ReferenceEngine::add_pair(std::size_t p, const PairBlock& block, std::size_t q,
+                                                             LoadSum& sum_i, ThreadTally& tally) {
+    if (!block.acts[q]) return;
+    const PairEntry& pair = list_.pairs()[p];
+    if (block.failed[q]) tally.failures.push_back({p, pair.bond, static_cast<bonds::FailureMode>(block.failed[q])});
+    tally.touching_pairs += block.delta_m[q] > 0.0;
+    const double ri = world_.discs.r_m[pair.i], rj = world_.discs.r_m[pair.j];
     ContactOutcome c;
-    disc_pair_outcome(soil_, kin, {n, perp(n)}, d.r_m[pair.i], d.r_m[pair.j], intact, pair.es_N, dt_s_, c);
-    if (c.force.failed != bonds::FailureMode::none) tally.failures.emplace_back(pair.bond, c.force.failed);
-    if (c.touching) ++tally.touching_pairs;
-    add_pair_load(sum_i, sums_[pair.j], implicit_damping_, c, d.r_m[pair.i], d.r_m[pair.j]);
+    const Vec2 n{block.nx[q], block.ny[q]};
+    c.frame = {n, perp(n)};
+    c.force.fn_N = block.fn_N[q];
+    c.force.fs_N = block.fs_N[q];
+    c.force.cn_Ns_per_m = block.cn_Ns_per_m[q];
+    c.force.cs_Ns_per_m = block.cs_Ns_per_m[q];
+    c.load = bonds::pair_load(c.frame, c.force, ri, rj);
+    add_pair_load(sum_i, sums_[pair.j], implicit_damping_, c, ri, rj);
 }
 
 // The law for pair p, kept in results_ until its discs' threads add it.
 void ReferenceEngine::keep_pair(std::size_t p, ThreadTally& tally) {
-    PairEntry& pair = list_.pairs()[p];
-    bool intact = pair.bond >= 0 && world_.bonds.intact(pair.bond);
+    const PairEntry& pair = list_.pairs()[p];
+    bool intact = pair_intact_[p] != 0;
     ContactOutcome c;
-    if (!evaluate_disc_pair(soil_, world_.discs, pair.i, pair.j, intact, pair.es_N, dt_s_, c)) {
+    if (!evaluate_disc_pair(soil_, world_.discs, pair.i, pair.j, intact, list_.springs_N()[p], dt_s_, c)) {
         results_.fn_N[p] = results_.fs_N[p] = results_.nx[p] = results_.ny[p] = 0.0;
         results_.dashpots[p] = 0;
         return;
     }
-    if (c.force.failed != bonds::FailureMode::none) tally.failures.emplace_back(pair.bond, c.force.failed);
+    if (c.force.failed != bonds::FailureMode::none) tally.failures.push_back({p, pair.bond, c.force.failed});
     if (c.touching) ++tally.touching_pairs;
     results_.fn_N[p] = c.force.fn_N;
     results_.fs_N[p] = c.force.fs_N;
@@ -253,7 +235,10 @@ void ReferenceEngine::record_failures() {
     world_.touching_pairs = 0;
     for (const ThreadTally& tally : tallies_) {
         world_.touching_pairs += tally.touching_pairs;
-        for (const auto& [bond, mode] : tally.failures) world_.bonds.record_failure(bond, mode, world_.time_s);
+        for (const ThreadTally::Failure& f : tally.failures) {
+            world_.bonds.record_failure(f.bond, f.mode, world_.time_s);
+            pair_intact_[f.pair] = 0;
+        }
     }
 }
 
@@ -357,15 +342,17 @@ std::size_t ReferenceEngine::install_bonds(double min_overlap_m) {
     const Discs& d = world_.discs;
     update_neighbours(true);
     std::size_t installed = 0;
-    for (PairEntry& pair : list_.pairs()) {
+    for (std::size_t p = 0; p < list_.pairs().size(); ++p) {
+        PairEntry& pair = list_.pairs()[p];
         if (pair.bond >= 0) continue;
         const double dist = length(d.position(pair.j) - d.position(pair.i));
         if (d.r_m[pair.i] + d.r_m[pair.j] - dist > min_overlap_m) {
             pair.bond = world_.bonds.install(pair.i, pair.j);
-            pair.es_N = 0.0;  // a new bond starts unstressed in shear
+            list_.springs_N()[p] = 0.0;  // a new bond starts unstressed in shear
             ++installed;
         }
     }
+    find_intact_pairs();
     return installed;
 }
 

@@ -16,6 +16,7 @@
 #include "engines/common/disc_loads.hpp"
 #include "engines/engine.hpp"
 #include "engines/reference/neighbour_list.hpp"
+#include "engines/reference/pair_block.hpp"
 #include "engines/reference/rigid_neighbours.hpp"
 
 namespace soilbin::reference {
@@ -62,16 +63,6 @@ private:
             fn_N.resize(n), fs_N.resize(n), nx.resize(n), ny.resize(n), dashpots.resize(n);
         }
     };
-    // The kinematics of one block's pairs (eq. 1's overlap, the normal, the
-    // relative velocities), found several pairs at a time before the law
-    // runs pair by pair; one per thread.
-    struct PairKinematicsBlock {
-        std::vector<double> nx, ny, delta_m, vn_m_per_s, vt_m_per_s, sum_radii_m, dist_sq_m2;
-        void reserve(std::size_t n) {
-            if (nx.size() >= n) return;
-            for (auto* v : {&nx, &ny, &delta_m, &vn_m_per_s, &vt_m_per_s, &sum_radii_m, &dist_sq_m2}) v->resize(n);
-        }
-    };
     // A disc's contact with a tool this step, summed into the tool's load in disc order.
     struct ToolShare {
         ToolReaction reaction;
@@ -83,10 +74,7 @@ private:
     void update_neighbours(bool force = false);
     struct ThreadTally;
     void sweep(std::size_t first_disc, std::size_t end_disc, ThreadTally& tally);
-    void find_kinematics(std::size_t first_pair, std::size_t end_pair, std::size_t end_disc,
-                         PairKinematicsBlock& block) const;
-    void add_pair(std::size_t p, const PairKinematicsBlock& block, std::size_t q, LoadSum& sum_i,
-                  ThreadTally& tally);
+    void add_pair(std::size_t p, const PairBlock& block, std::size_t q, LoadSum& sum_i, ThreadTally& tally);
     void keep_pair(std::size_t p, ThreadTally& tally);
     void add_kept_pair(LoadSum& sum, std::int32_t incidence_entry, double r_m) const;
     void add_rigid_loads(std::size_t k, LoadSum& sum);
@@ -94,6 +82,7 @@ private:
     void record_failures();
     void sum_tool_loads();
     void link_bonds_to_pairs();
+    void find_intact_pairs();
 
     const Scenario& scenario_;
     World world_;
@@ -115,11 +104,17 @@ private:
     // Per thread: the failures found this step (recorded once the pair loop
     // ends) and the touching pairs counted.
     struct alignas(64) ThreadTally {  // a cache line each: the threads write theirs all step
-        std::vector<std::pair<std::int32_t, bonds::FailureMode>> failures;
+        struct Failure {
+            std::size_t pair;
+            std::int32_t bond;
+            bonds::FailureMode mode;
+        };
+        std::vector<Failure> failures;
         std::size_t touching_pairs = 0;
     };
     std::vector<ThreadTally> tallies_;
-    std::vector<PairKinematicsBlock> kinematics_;
+    std::vector<PairBlock> pair_blocks_;  // one per thread
+    std::vector<std::int32_t> pair_intact_;  // 1 while listed pair p's bond holds
     // Tangential spring history of disc-wall and disc-tool contacts, [surface][disc].
     std::vector<std::vector<double>> wall_es_, tool_es_;
 };

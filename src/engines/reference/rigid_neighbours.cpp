@@ -45,6 +45,16 @@ void RigidNeighbours::rebuild_tools(const Discs& d, const std::vector<Tool>& too
             }
         }
     }
+    find_near_any();
+}
+
+void RigidNeighbours::find_near_any() {
+    near_any_.clear();
+    for (std::size_t k = 0; k < near_wall_.size(); ++k) {
+        bool near = near_wall_[k] != 0;
+        for (const auto& slots : tool_slot_) near = near || slots[k] >= 0;
+        if (near) near_any_.push_back(static_cast<std::int32_t>(k));
+    }
 }
 
 bool RigidNeighbours::tools_moved_too_far(const std::vector<Tool>& tools) const {

@@ -47,8 +47,9 @@ TEST_CASE("pairs keep their history across a rebuild; new pairs start clean", "[
     Discs d = random_discs(800, 11);
     NeighbourList list(0.001);
     list.update(d, true);
-    for (PairEntry& p : list.pairs()) {
-        p.es_N = p.i + 0.001 * p.j;
+    for (std::size_t k = 0; k < list.pairs().size(); ++k) {
+        PairEntry& p = list.pairs()[k];
+        list.springs_N()[k] = p.i + 0.001 * p.j;
         p.bond = p.i;
     }
     const std::size_t before = list.pairs().size();
@@ -56,9 +57,10 @@ TEST_CASE("pairs keep their history across a rebuild; new pairs start clean", "[
     d.x_m[0] += 0.0006;           // past half the skin
     CHECK(list.update(d));
     REQUIRE(list.pairs().size() > before / 2);
-    for (const PairEntry& p : list.pairs()) {
+    for (std::size_t k = 0; k < list.pairs().size(); ++k) {
+        const PairEntry& p = list.pairs()[k];
         if (p.i == 0) continue;  // disc 0 moved and may have new partners
-        CHECK(p.es_N == p.i + 0.001 * p.j);
+        CHECK(list.springs_N()[k] == p.i + 0.001 * p.j);
         CHECK(p.bond == p.i);
     }
 }
