@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 namespace soilbin::reference {
 
 bool NeighbourList::update(const Discs& discs, bool force) {
@@ -15,76 +17,112 @@ bool NeighbourList::update(const Discs& discs, bool force) {
 
 bool NeighbourList::moved_too_far(const Discs& d) const {
     const double limit_sq = 0.25 * skin_m_ * skin_m_;
+    const double *x = d.x_m.data(), *y = d.y_m.data(), *x0 = x_at_build_.data(), *y0 = y_at_build_.data();
+    double worst_sq = 0.0;  // the largest squared move, found without an early exit so that it runs several discs at once
+#pragma omp simd reduction(max : worst_sq)
     for (std::size_t k = 0; k < d.size(); ++k) {
-        const double dx = d.x_m[k] - x_at_build_[k], dy = d.y_m[k] - y_at_build_[k];
-        if (dx * dx + dy * dy > limit_sq) return true;
+        const double dx = x[k] - x0[k], dy = y[k] - y0[k];
+        worst_sq = std::max(worst_sq, dx * dx + dy * dy);
     }
-    return false;
+    return worst_sq > limit_sq;
 }
+
+// The cell grid of a rebuild: cells no smaller than the cutoff over the discs' bounding box.
+struct NeighbourList::Grid {
+    double x_lo, y_lo, cell;
+    int nx, ny;
+    void cell_of(const Discs& d, std::size_t k, int& cx, int& cy) const {
+        cx = std::min(nx - 1, static_cast<int>((d.x_m[k] - x_lo) / cell));
+        cy = std::min(ny - 1, static_cast<int>((d.y_m[k] - y_lo) / cell));
+    }
+};
 
 void NeighbourList::rebuild(const Discs& d) {
     ++builds_;
     const std::size_t n = d.size();
     x_at_build_ = d.x_m;
     y_at_build_ = d.y_m;
-    scratch_.clear();
-    scratch_es_N_.clear();
     if (n == 0) {
-        pairs_.swap(scratch_);
-        es_N_.swap(scratch_es_N_);
+        pairs_.clear();
+        es_N_.clear();
         build_incidence(0);
         return;
     }
 
-    // Cell grid over the discs' bounding box, cells no smaller than the cutoff.
     const double r_max = *std::max_element(d.r_m.begin(), d.r_m.end());
-    const double cell = 2.0 * r_max + skin_m_;
     const auto [x_lo, x_hi] = std::minmax_element(d.x_m.begin(), d.x_m.end());
     const auto [y_lo, y_hi] = std::minmax_element(d.y_m.begin(), d.y_m.end());
-    const int nx = std::max(1, static_cast<int>((*x_hi - *x_lo) / cell) + 1);
-    const int ny = std::max(1, static_cast<int>((*y_hi - *y_lo) / cell) + 1);
-    auto cell_of = [&](std::size_t k, int& cx, int& cy) {
-        cx = std::min(nx - 1, static_cast<int>((d.x_m[k] - *x_lo) / cell));
-        cy = std::min(ny - 1, static_cast<int>((d.y_m[k] - *y_lo) / cell));
-    };
+    Grid grid{*x_lo, *y_lo, 2.0 * r_max + skin_m_, 1, 1};
+    grid.nx = std::max(1, static_cast<int>((*x_hi - *x_lo) / grid.cell) + 1);
+    grid.ny = std::max(1, static_cast<int>((*y_hi - *y_lo) / grid.cell) + 1);
 
     // Counting sort of discs into cells.
-    cell_start_.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
-    std::vector<std::int32_t> cell_index(n);
+    cell_start_.assign(static_cast<std::size_t>(grid.nx) * grid.ny + 1, 0);
+    cell_index_.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
         int cx, cy;
-        cell_of(k, cx, cy);
-        cell_index[k] = cy * nx + cx;
-        ++cell_start_[cell_index[k] + 1];
+        grid.cell_of(d, k, cx, cy);
+        cell_index_[k] = cy * grid.nx + cx;
+        ++cell_start_[cell_index_[k] + 1];
     }
     for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
     cell_discs_.resize(n);
-    std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t k = 0; k < n; ++k) cell_discs_[fill[cell_index[k]]++] = static_cast<std::int32_t>(k);
+    fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t k = 0; k < n; ++k) cell_discs_[fill_[cell_index_[k]]++] = static_cast<std::int32_t>(k);
 
-    // Pairs sorted by (i, j): for each i, its partners j > i in ascending order.
-    std::size_t old = 0;  // cursor into the previous list, sorted the same way
-    for (std::size_t i = 0; i < n; ++i) {
+    // Each thread lists the pairs of a range of first discs; the ranges, one
+    // after the other, are the list sorted by (i, j) whatever the threads.
+    found_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    std::size_t parts = 0;
+#pragma omp parallel
+    {
+        const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+        const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+        if (thread == 0) parts = threads;
+        find_pairs(d, grid, n * thread / threads, n * (thread + 1) / threads, found_[thread]);
+    }
+    scratch_.clear();
+    scratch_es_N_.clear();
+    for (std::size_t t = 0; t < parts; ++t) {
+        scratch_.insert(scratch_.end(), found_[t].pairs.begin(), found_[t].pairs.end());
+        scratch_es_N_.insert(scratch_es_N_.end(), found_[t].es_N.begin(), found_[t].es_N.end());
+    }
+    pairs_.swap(scratch_);
+    es_N_.swap(scratch_es_N_);
+    build_incidence(n);
+}
+
+// The pairs whose first disc is in [first, end), sorted by (i, j), each with
+// the history it had in the previous list.
+void NeighbourList::find_pairs(const Discs& d, const Grid& grid, std::size_t first, std::size_t end,
+                               FoundPairs& out) const {
+    out.pairs.clear();
+    out.es_N.clear();
+    // Cursor into the previous list, sorted the same way.
+    std::size_t old = static_cast<std::size_t>(
+        std::lower_bound(pairs_.begin(), pairs_.end(), static_cast<std::int32_t>(first),
+                         [](const PairEntry& p, std::int32_t i) { return p.i < i; }) -
+        pairs_.begin());
+    for (std::size_t i = first; i < end; ++i) {
         int cx, cy;
-        cell_of(i, cx, cy);
-        candidates_.clear();
-        for (int gy = std::max(0, cy - 1); gy <= std::min(ny - 1, cy + 1); ++gy) {
-            for (int gx = std::max(0, cx - 1); gx <= std::min(nx - 1, cx + 1); ++gx) {
-                const int c = gy * nx + gx;
+        grid.cell_of(d, i, cx, cy);
+        out.candidates.clear();
+        for (int gy = std::max(0, cy - 1); gy <= std::min(grid.ny - 1, cy + 1); ++gy) {
+            for (int gx = std::max(0, cx - 1); gx <= std::min(grid.nx - 1, cx + 1); ++gx) {
+                const int c = gy * grid.nx + gx;
                 for (std::int32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
                     const std::int32_t j = cell_discs_[s];
                     if (j <= static_cast<std::int32_t>(i)) continue;
                     const double dx = d.x_m[j] - d.x_m[i], dy = d.y_m[j] - d.y_m[i];
                     const double cutoff = d.r_m[i] + d.r_m[j] + skin_m_;
-                    if (dx * dx + dy * dy < cutoff * cutoff) candidates_.push_back(j);
+                    if (dx * dx + dy * dy < cutoff * cutoff) out.candidates.push_back(j);
                 }
             }
         }
-        std::sort(candidates_.begin(), candidates_.end());
-        for (const std::int32_t j : candidates_) {
+        std::sort(out.candidates.begin(), out.candidates.end());
+        for (const std::int32_t j : out.candidates) {
             PairEntry entry{static_cast<std::int32_t>(i), j, -1};
             double es_N = 0.0;
-            // Carry the history of a pair that was already listed.
             while (old < pairs_.size() &&
                    (pairs_[old].i < entry.i || (pairs_[old].i == entry.i && pairs_[old].j < j)))
                 ++old;
@@ -92,13 +130,10 @@ void NeighbourList::rebuild(const Discs& d) {
                 entry.bond = pairs_[old].bond;
                 es_N = es_N_[old];
             }
-            scratch_.push_back(entry);
-            scratch_es_N_.push_back(es_N);
+            out.pairs.push_back(entry);
+            out.es_N.push_back(es_N);
         }
     }
-    pairs_.swap(scratch_);
-    es_N_.swap(scratch_es_N_);
-    build_incidence(n);
 }
 
 void NeighbourList::build_incidence(std::size_t n) {

@@ -46,7 +46,15 @@ public:
     std::int64_t builds() const { return builds_; }
 
 private:
+    struct Grid;
+    // One thread's share of a rebuild.
+    struct FoundPairs {
+        std::vector<PairEntry> pairs;
+        std::vector<double> es_N;
+        std::vector<std::int32_t> candidates;
+    };
     void rebuild(const Discs& discs);
+    void find_pairs(const Discs& discs, const Grid& grid, std::size_t first, std::size_t end, FoundPairs& out) const;
     void build_incidence(std::size_t disc_count);
     bool moved_too_far(const Discs& discs) const;
 
@@ -54,7 +62,8 @@ private:
     std::vector<PairEntry> pairs_, scratch_;
     std::vector<double> es_N_, scratch_es_N_;
     std::vector<double> x_at_build_, y_at_build_;
-    std::vector<std::int32_t> cell_start_, cell_discs_, candidates_;
+    std::vector<std::int32_t> cell_start_, cell_discs_, cell_index_;
+    std::vector<FoundPairs> found_;
     std::vector<std::int32_t> incidence_start_, incidence_, fill_, first_pair_;
     std::vector<std::int32_t> first_disc_, second_disc_;
     std::int64_t builds_ = 0;
