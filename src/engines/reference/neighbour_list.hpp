@@ -47,8 +47,9 @@ public:
 
 private:
     struct Grid;
-    // One thread's share of a rebuild.
-    struct FoundPairs {
+    // One thread's share of a rebuild (a cache line of its own: it grows its
+    // vectors all the while).
+    struct alignas(64) FoundPairs {
         std::vector<PairEntry> pairs;
         std::vector<double> es_N;
         std::vector<std::int32_t> candidates;
