@@ -52,6 +52,7 @@ add_library(soilbin_core STATIC
   src/state/world.cpp
   src/engines/reference/neighbour_list.cpp
   src/engines/reference/pair_block.cpp
+  src/engines/reference/thread_split.cpp
   src/engines/reference/rigid_neighbours.cpp
   src/geometry/rigid_surfaces.cpp
   src/engines/reference/reference_engine.cpp

@@ -100,15 +100,23 @@ void ReferenceEngine::step() {
     const Discs& d = world_.discs;
     tool_boxes_.resize(world_.tools.size());
     for (std::size_t t = 0; t < world_.tools.size(); ++t) tool_boxes_[t] = tool_box(world_.tools[t]);
-    tallies_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-    pair_blocks_.resize(tallies_.size());
+    const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+    tallies_.resize(threads);
+    pair_blocks_.resize(threads);
+    if (split_.threads() != threads || split_.first(threads) != d.size()) split_.reset(threads, d.size());
 
 #pragma omp parallel
     {
-        const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+        const auto team = static_cast<std::size_t>(omp_get_num_threads());
         const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-        sweep(d.size() * thread / threads, d.size() * (thread + 1) / threads, tallies_[thread]);
+        if (team == threads)
+            sweep(split_.first(thread), split_.first(thread + 1), tallies_[thread]);
+        else  // a smaller team than asked for: an even split of its own
+            sweep(d.size() * thread / team, d.size() * (thread + 1) / team, tallies_[thread]);
     }
+    busy_s_.resize(threads);
+    for (std::size_t t = 0; t < threads; ++t) busy_s_[t] = tallies_[t].busy_s;
+    split_.rebalance(busy_s_);
     record_failures();
     sum_tool_loads();
     advance_tools_and_clock(world_, dt_s_, tools_frozen_);
@@ -127,6 +135,7 @@ void ReferenceEngine::step() {
 // tools: the order of a plain serial loop.
 // Called inside the parallel region.
 void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tally) {
+    const double start_s = omp_get_wtime();
     tally.failures.clear();
     tally.touching_pairs = 0;
     const std::vector<PairEntry>& pairs = list_.pairs();
@@ -139,7 +148,9 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
         add_body_load(sums_[k], d.m_kg[k], d.inertia_kgm2[k], d.velocity(k), d.w_rad_per_s[k], gravity_m_per_s2_,
                       global_damping_per_s_);
     }
+    const double wait_from_s = omp_get_wtime();
 #pragma omp barrier
+    const double wait_to_s = omp_get_wtime();
     for (std::size_t k = first; k < end; ++k)
         for (const std::int32_t e : list_.pairs_of(k)) {
             if (!(e & 1) || static_cast<std::size_t>(pairs[e >> 1].i) >= first) break;
@@ -169,6 +180,7 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
             add_rigid_loads(static_cast<std::size_t>(*next_near_rigid), sums_[*next_near_rigid]);
         move_discs(block, block_end);
     }
+    tally.busy_s = (wait_from_s - start_s) + (omp_get_wtime() - wait_to_s);
 }
 
 // Pair p (entry q of the block, through the law already), added to both its
@@ -370,6 +382,11 @@ double ReferenceEngine::max_overlap_m() {
 nlohmann::json ReferenceEngine::details() const {
     return {{"neighbour_list_builds", list_.builds()}, {"tool_list_builds", rigid_.tool_builds()},
             {"listed_pairs", list_.pairs().size()},
+            {"thread_first_discs", [&] {
+                 std::vector<std::size_t> first;
+                 for (std::size_t t = 0; t < split_.threads(); ++t) first.push_back(split_.first(t));
+                 return first;
+             }()},
             {"verlet_skin_m", list_.skin_m()},
             {"damping_scheme", implicit_damping_ ? "implicit_per_disc" : "explicit_paper"}};
 }

@@ -18,6 +18,7 @@
 #include "engines/reference/neighbour_list.hpp"
 #include "engines/reference/pair_block.hpp"
 #include "engines/reference/rigid_neighbours.hpp"
+#include "engines/reference/thread_split.hpp"
 
 namespace soilbin::reference {
 
@@ -111,8 +112,11 @@ private:
         };
         std::vector<Failure> failures;
         std::size_t touching_pairs = 0;
+        double busy_s = 0.0;  // time spent on the step, waits left out
     };
     std::vector<ThreadTally> tallies_;
+    ThreadSplit split_;
+    std::vector<double> busy_s_;
     std::vector<PairBlock> pair_blocks_;  // one per thread
     std::vector<std::int32_t> pair_intact_;  // 1 while listed pair p's bond holds
     // Tangential spring history of disc-wall and disc-tool contacts, [surface][disc].
