@@ -152,6 +152,7 @@ if(SOILBIN_TESTS)
     tests/engines/reference/rest_stability_test.cpp
     tests/engines/reference/kernel_order_test.cpp
     tests/engines/reference/select_law_test.cpp
+    tests/engines/reference/thread_split_test.cpp
     tests/simulation/paper_scenarios_test.cpp
     tests/simulation/float_cases_test.cpp
     tests/cli/cli_test.cpp
