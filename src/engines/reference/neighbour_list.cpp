@@ -139,7 +139,11 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, std::size_t fir
 void NeighbourList::build_incidence(std::size_t n) {
     first_disc_.resize(pairs_.size());
     second_disc_.resize(pairs_.size());
-    for (std::size_t p = 0; p < pairs_.size(); ++p) first_disc_[p] = pairs_[p].i, second_disc_[p] = pairs_[p].j;
+    max_span_ = 0;
+    for (std::size_t p = 0; p < pairs_.size(); ++p) {
+        first_disc_[p] = pairs_[p].i, second_disc_[p] = pairs_[p].j;
+        max_span_ = std::max(max_span_, static_cast<std::size_t>(pairs_[p].j - pairs_[p].i));
+    }
     // Counting sort: for each disc, first the pairs where it is j (in
     // ascending i, as the pair list is sorted by i), then those where it is i.
     incidence_start_.assign(n + 1, 0);

@@ -42,6 +42,8 @@ public:
     // The pairs' discs as two flat arrays (for loops that run several pairs at once).
     const std::int32_t* first_discs() const { return first_disc_.data(); }
     const std::int32_t* second_discs() const { return second_disc_.data(); }
+    // The largest j - i of a listed pair.
+    std::size_t max_span() const { return max_span_; }
     double skin_m() const { return skin_m_; }
     std::int64_t builds() const { return builds_; }
 
@@ -67,6 +69,7 @@ private:
     std::vector<FoundPairs> found_;
     std::vector<std::int32_t> incidence_start_, incidence_, fill_, first_pair_;
     std::vector<std::int32_t> first_disc_, second_disc_;
+    std::size_t max_span_ = 0;
     std::int64_t builds_ = 0;
 };
 

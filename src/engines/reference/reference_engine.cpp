@@ -84,7 +84,6 @@ void ReferenceEngine::update_neighbours(bool force) {
     if (list_.update(d, force)) {
         results_.resize(list_.pairs().size());
         find_intact_pairs();
-        sums_.resize(d.size());
         r_max_m_ = d.size() ? *std::max_element(d.r_m.begin(), d.r_m.end()) : 0.0;
         rigid_.rebuild(scenario_.bin, d, world_.tools, wall_es_, tool_es_);
     } else if (rigid_.tools_moved_too_far(world_.tools)) {
@@ -103,6 +102,7 @@ void ReferenceEngine::step() {
     const auto threads = static_cast<std::size_t>(omp_get_max_threads());
     tallies_.resize(threads);
     pair_blocks_.resize(threads);
+    open_sums_.resize(threads);
     if (split_.threads() != threads || split_.first(threads) != d.size()) split_.reset(threads, d.size());
 
 #pragma omp parallel
@@ -141,44 +141,57 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
     const std::vector<PairEntry>& pairs = list_.pairs();
     const Discs& d = world_.discs;
     const auto reaches_past_end = [&](std::size_t p) { return static_cast<std::size_t>(pairs[p].j) >= end; };
-    for (std::size_t k = first; k < end; ++k) {
+    for (std::size_t k = first; k < end; ++k)
         for (std::size_t p = list_.first_pair(k + 1); p-- > list_.first_pair(k) && reaches_past_end(p);)
             keep_pair(p, tally);
-        sums_[k] = LoadSum{};
-        add_body_load(sums_[k], d.m_kg[k], d.inertia_kgm2[k], d.velocity(k), d.w_rad_per_s[k], gravity_m_per_s2_,
-                      global_damping_per_s_);
-    }
+
+    // A disc's sum opens with its body load, before the first pair reaching it.
+    const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num());
+    OpenSums& sums = open_sums_[thread];
+    const std::size_t span = list_.max_span();
+    sums.reserve(kMoveBlock + span + 1);
+    std::size_t opened = first;
+    const auto open_up_to = [&](std::size_t k_end) {
+        for (; opened < std::min(end, k_end); ++opened) {
+            LoadSum& sum = sums[opened];
+            sum = LoadSum{};
+            add_body_load(sum, d.m_kg[opened], d.inertia_kgm2[opened], d.velocity(opened), d.w_rad_per_s[opened],
+                          gravity_m_per_s2_, global_damping_per_s_);
+        }
+    };
+    open_up_to(first + kMoveBlock + span);
     const double wait_from_s = omp_get_wtime();
 #pragma omp barrier
     const double wait_to_s = omp_get_wtime();
-    for (std::size_t k = first; k < end; ++k)
+    for (std::size_t k = first; k < std::min(end, first + span + 1); ++k)
         for (const std::int32_t e : list_.pairs_of(k)) {
             if (!(e & 1) || static_cast<std::size_t>(pairs[e >> 1].i) >= first) break;
-            add_kept_pair(sums_[k], e, d.r_m[k]);
+            add_kept_pair(sums[k], e, d.r_m[k]);
         }
-    PairBlock& results = pair_blocks_[static_cast<std::size_t>(omp_get_thread_num())];
+    PairBlock& results = pair_blocks_[thread];
     const std::vector<std::int32_t>& near_rigid = rigid_.near_any();
     auto next_near_rigid = std::lower_bound(near_rigid.begin(), near_rigid.end(), static_cast<std::int32_t>(first));
     for (std::size_t block = first; block < end; block += kMoveBlock) {
         const std::size_t block_end = std::min(end, block + kMoveBlock);
+        open_up_to(block_end + span);
         const std::size_t block_pair = list_.first_pair(block);
         evaluate_pair_block(soil_, dt_s_, d, pair_intact_.data(), list_, block_pair, list_.first_pair(block_end),
                             end, results);
         for (std::size_t k = block; k < block_end; ++k) {
-            LoadSum sum = sums_[k];  // k's own pairs come next; held here, as no other disc is k
+            LoadSum sum = sums[k];  // k's own pairs come next; held here, as no other disc is k
             for (std::size_t p = list_.first_pair(k); p < list_.first_pair(k + 1); ++p) {
                 if (reaches_past_end(p))
                     add_kept_pair(sum, static_cast<std::int32_t>(p << 1), d.r_m[k]);
                 else
-                    add_pair(p, results, p - block_pair, sum, tally);
+                    add_pair(p, results, p - block_pair, sum, sums, tally);
             }
-            sums_[k] = sum;
+            sums[k] = sum;
         }
         // The block's discs have all their pairs in now.
         for (; next_near_rigid != near_rigid.end() && static_cast<std::size_t>(*next_near_rigid) < block_end;
              ++next_near_rigid)
-            add_rigid_loads(static_cast<std::size_t>(*next_near_rigid), sums_[*next_near_rigid]);
-        move_discs(block, block_end);
+            add_rigid_loads(static_cast<std::size_t>(*next_near_rigid), sums[*next_near_rigid]);
+        move_discs(block, block_end, sums);
     }
     tally.busy_s = (wait_from_s - start_s) + (omp_get_wtime() - wait_to_s);
 }
@@ -186,7 +199,7 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
 // Pair p (entry q of the block, through the law already), added to both its
 // discs' sums: sum_i, held by the caller, and disc j's.
 [[gnu::always_inline]] inline void ReferenceEngine::add_pair(std::size_t p, const PairBlock& block, std::size_t q,
-                                                             LoadSum& sum_i, ThreadTally& tally) {
+                                                             LoadSum& sum_i, OpenSums& sums, ThreadTally& tally) {
     if (!block.acts[q]) return;
     const PairEntry& pair = list_.pairs()[p];
     if (block.failed[q]) tally.failures.push_back({p, pair.bond, static_cast<bonds::FailureMode>(block.failed[q])});
@@ -200,7 +213,7 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
     c.force.cn_Ns_per_m = block.cn_Ns_per_m[q];
     c.force.cs_Ns_per_m = block.cs_Ns_per_m[q];
     c.load = bonds::pair_load(c.frame, c.force, ri, rj);
-    add_pair_load(sum_i, sums_[pair.j], implicit_damping_, c, ri, rj);
+    add_pair_load(sum_i, sums[static_cast<std::size_t>(pair.j)], implicit_damping_, c, ri, rj);
 }
 
 // The law for pair p, kept in results_ until its discs' threads add it.
@@ -297,13 +310,13 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
 // their complete loads, several discs at a time: the sums are first laid out
 // as arrays, and the update has no branch. Each lane does the scalar
 // operations in the scalar order, so the bits are the same.
-void ReferenceEngine::move_discs(std::size_t first, std::size_t end) {
+void ReferenceEngine::move_discs(std::size_t first, std::size_t end, const OpenSums& sums) {
     const std::size_t n = end - first;
     alignas(64) double fx[kMoveBlock], fy[kMoveBlock], torque[kMoveBlock];
     alignas(64) double xx[kMoveBlock], xy[kMoveBlock], yy[kMoveBlock], xw[kMoveBlock], yw[kMoveBlock],
         ww[kMoveBlock];
     for (std::size_t b = 0; b < n; ++b) {
-        const LoadSum& sum = sums_[first + b];
+        const LoadSum& sum = sums[first + b];
         fx[b] = sum.fx_N;
         fy[b] = sum.fy_N;
         torque[b] = sum.torque_Nm;

@@ -16,6 +16,7 @@
 #include "engines/common/disc_loads.hpp"
 #include "engines/engine.hpp"
 #include "engines/reference/neighbour_list.hpp"
+#include "engines/reference/open_sums.hpp"
 #include "engines/reference/pair_block.hpp"
 #include "engines/reference/rigid_neighbours.hpp"
 #include "engines/reference/thread_split.hpp"
@@ -75,11 +76,12 @@ private:
     void update_neighbours(bool force = false);
     struct ThreadTally;
     void sweep(std::size_t first_disc, std::size_t end_disc, ThreadTally& tally);
-    void add_pair(std::size_t p, const PairBlock& block, std::size_t q, LoadSum& sum_i, ThreadTally& tally);
+    void add_pair(std::size_t p, const PairBlock& block, std::size_t q, LoadSum& sum_i, OpenSums& sums,
+                  ThreadTally& tally);
     void keep_pair(std::size_t p, ThreadTally& tally);
     void add_kept_pair(LoadSum& sum, std::int32_t incidence_entry, double r_m) const;
     void add_rigid_loads(std::size_t k, LoadSum& sum);
-    void move_discs(std::size_t first, std::size_t end);
+    void move_discs(std::size_t first, std::size_t end, const OpenSums& sums);
     void record_failures();
     void sum_tool_loads();
     void link_bonds_to_pairs();
@@ -97,7 +99,6 @@ private:
     NeighbourList list_;
     RigidNeighbours rigid_;
     PairResults results_;          // only pairs whose discs belong to two threads
-    std::vector<LoadSum> sums_;    // each disc's load this step
     double r_max_m_ = 0.0;         // largest radius, found when the pair list is rebuilt
     std::vector<Box> tool_boxes_;  // each tool's bounding box this step
     double normal_dashpot_Ns_per_m_[3] = {}, tangential_dashpot_Ns_per_m_[2] = {};
@@ -118,6 +119,7 @@ private:
     ThreadSplit split_;
     std::vector<double> busy_s_;
     std::vector<PairBlock> pair_blocks_;  // one per thread
+    std::vector<OpenSums> open_sums_;     // one per thread
     std::vector<std::int32_t> pair_intact_;  // 1 while listed pair p's bond holds
     // Tangential spring history of disc-wall and disc-tool contacts, [surface][disc].
     std::vector<std::vector<double>> wall_es_, tool_es_;
