@@ -12,15 +12,16 @@
 namespace soilbin::reference {
 
 namespace {
-// Verlet skin: a quarter of the smallest diameter. The results do not depend
-// on it (a test); on the paper bed half or twice this runs at the same speed
-// (docs/performance.md).
 // Discs that move together: their update runs several at a time.
 constexpr std::size_t kMoveBlock = 64;
 
+// Verlet skin: half the smallest diameter. The results do not depend on it (a
+// test). On the paper bed this lists 3% more pairs than half this skin and
+// rebuilds half as often; one and a half times it lists the next-nearest
+// neighbours too, 50% more pairs (docs/performance.md).
 double skin_for(const Discs& discs) {
     if (discs.size() == 0) return 1e-3;
-    return 0.5 * *std::min_element(discs.r_m.begin(), discs.r_m.end());
+    return *std::min_element(discs.r_m.begin(), discs.r_m.end());
 }
 }  // namespace
 
