@@ -34,7 +34,8 @@ public:
     // which a loop over the sorted pair list reaches k): entry e names pair
     // e >> 1, with k as its second disc j when e & 1.
     // The pairs whose first disc is k: [first_pair(k), first_pair(k + 1)).
-    std::size_t first_pair(std::size_t k) const { return static_cast<std::size_t>(first_pair_[k]); }
+    std::size_t first_pair(std::size_t k) const { return first_pair_[k]; }
+    const std::size_t* first_pairs() const { return first_pair_.data(); }
     std::span<const std::int32_t> pairs_of(std::size_t k) const {
         return {incidence_.data() + incidence_start_[k], incidence_.data() + incidence_start_[k + 1]};
     }
@@ -67,7 +68,8 @@ private:
     std::vector<double> x_at_build_, y_at_build_;
     std::vector<std::int32_t> cell_start_, cell_discs_, cell_index_;
     std::vector<FoundPairs> found_;
-    std::vector<std::int32_t> incidence_start_, incidence_, fill_, first_pair_;
+    std::vector<std::int32_t> incidence_start_, incidence_, fill_;
+    std::vector<std::size_t> first_pair_;
     std::vector<std::int32_t> first_disc_, second_disc_;
     std::size_t max_span_ = 0;
     std::int64_t builds_ = 0;

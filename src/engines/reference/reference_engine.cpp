@@ -178,16 +178,7 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
         const std::size_t block_pair = list_.first_pair(block);
         evaluate_pair_block(soil_, dt_s_, d, pair_intact_.data(), list_, block_pair, list_.first_pair(block_end),
                             end, results);
-        for (std::size_t k = block; k < block_end; ++k) {
-            LoadSum sum = sums[k];  // k's own pairs come next; held here, as no other disc is k
-            for (std::size_t p = list_.first_pair(k); p < list_.first_pair(k + 1); ++p) {
-                if (reaches_past_end(p))
-                    add_kept_pair(sum, static_cast<std::int32_t>(p << 1), d.r_m[k]);
-                else
-                    add_pair(p, results, p - block_pair, sum, sums, tally);
-            }
-            sums[k] = sum;
-        }
+        add_block_pairs(block, block_end, end, results, sums, tally);
         // The block's discs have all their pairs in now.
         for (; next_near_rigid != near_rigid.end() && static_cast<std::size_t>(*next_near_rigid) < block_end;
              ++next_near_rigid)
@@ -197,24 +188,52 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
     tally.busy_s = (wait_from_s - start_s) + (omp_get_wtime() - wait_to_s);
 }
 
-// Pair p (entry q of the block, through the law already), added to both its
-// discs' sums: sum_i, held by the caller, and disc j's.
-[[gnu::always_inline]] inline void ReferenceEngine::add_pair(std::size_t p, const PairBlock& block, std::size_t q,
-                                                             LoadSum& sum_i, OpenSums& sums, ThreadTally& tally) {
-    if (!block.acts[q]) return;
-    const PairEntry& pair = list_.pairs()[p];
-    if (block.failed[q]) tally.failures.push_back({p, pair.bond, static_cast<bonds::FailureMode>(block.failed[q])});
-    tally.touching_pairs += block.delta_m[q] > 0.0;
-    const double ri = world_.discs.r_m[pair.i], rj = world_.discs.r_m[pair.j];
-    ContactOutcome c;
-    const Vec2 n{block.nx[q], block.ny[q]};
-    c.frame = {n, perp(n)};
-    c.force.fn_N = block.fn_N[q];
-    c.force.fs_N = block.fs_N[q];
-    c.force.cn_Ns_per_m = block.cn_Ns_per_m[q];
-    c.force.cs_Ns_per_m = block.cs_Ns_per_m[q];
-    c.load = bonds::pair_load(c.frame, c.force, ri, rj);
-    add_pair_load(sum_i, sums[static_cast<std::size_t>(pair.j)], implicit_damping_, c, ri, rj);
+// The pairs (k, j) of the block's discs k in [block, block_end), through the
+// law already (`results`), added to k's sum and j's. Everything the loop reads
+// is held in locals, and the rare failures are listed after it, so that no
+// call inside makes the compiler read it all again for every pair.
+void ReferenceEngine::add_block_pairs(std::size_t block, std::size_t block_end, std::size_t end,
+                                      const PairBlock& results, OpenSums& sums, ThreadTally& tally) {
+    const std::size_t block_pair = list_.first_pair(block);
+    const std::size_t* first_pair = list_.first_pairs();
+    const std::int32_t* second = list_.second_discs();
+    const double* r = world_.discs.r_m.data();
+    const std::int32_t* acts = results.acts.data();
+    const double *nx = results.nx.data(), *ny = results.ny.data(), *delta = results.delta_m.data();
+    const double *fn = results.fn_N.data(), *fs = results.fs_N.data();
+    const double *cn = results.cn_Ns_per_m.data(), *cs = results.cs_Ns_per_m.data();
+    const bool implicit = implicit_damping_;
+    std::size_t touching = 0;
+    for (std::size_t k = block; k < block_end; ++k) {
+        LoadSum sum = sums[k];  // k's own pairs come next; held here, as no other disc is k
+        const double rk = r[k];
+        for (std::size_t p = first_pair[k]; p < first_pair[k + 1]; ++p) {
+            const auto j = static_cast<std::size_t>(second[p]);
+            if (j >= end) {
+                add_kept_pair(sum, static_cast<std::int32_t>(p << 1), rk);
+                continue;
+            }
+            const std::size_t q = p - block_pair;
+            if (!acts[q]) continue;
+            touching += delta[q] > 0.0;
+            ContactOutcome c;
+            const Vec2 n{nx[q], ny[q]};
+            c.frame = {n, perp(n)};
+            c.force.fn_N = fn[q];
+            c.force.fs_N = fs[q];
+            c.force.cn_Ns_per_m = cn[q];
+            c.force.cs_Ns_per_m = cs[q];
+            c.load = bonds::pair_load(c.frame, c.force, rk, r[j]);
+            add_pair_load(sum, sums[j], implicit, c, rk, r[j]);
+        }
+        sums[k] = sum;
+    }
+    tally.touching_pairs += touching;
+    const std::int32_t* failed = results.failed.data();
+    for (std::size_t p = block_pair; p < first_pair[block_end]; ++p)
+        if (failed[p - block_pair] && static_cast<std::size_t>(second[p]) < end)
+            tally.failures.push_back(
+                {p, list_.pairs()[p].bond, static_cast<bonds::FailureMode>(failed[p - block_pair])});
 }
 
 // The law for pair p, kept in results_ until its discs' threads add it.
@@ -240,7 +259,7 @@ void ReferenceEngine::keep_pair(std::size_t p, ThreadTally& tally) {
 
 // A kept pair's share for one of its discs (radius r_m): incidence entry e
 // names the pair, and whether the disc is its second disc j.
-void ReferenceEngine::add_kept_pair(LoadSum& sum, std::int32_t e, double r_m) const {
+[[gnu::always_inline]] inline void ReferenceEngine::add_kept_pair(LoadSum& sum, std::int32_t e, double r_m) const {
     const auto p = static_cast<std::size_t>(e >> 1);
     // Disc j of a pair gets the opposite force and the lever -r (contact_law.hpp).
     const double side = (e & 1) ? -1.0 : 1.0;

@@ -76,8 +76,8 @@ private:
     void update_neighbours(bool force = false);
     struct ThreadTally;
     void sweep(std::size_t first_disc, std::size_t end_disc, ThreadTally& tally);
-    void add_pair(std::size_t p, const PairBlock& block, std::size_t q, LoadSum& sum_i, OpenSums& sums,
-                  ThreadTally& tally);
+    void add_block_pairs(std::size_t block, std::size_t block_end, std::size_t end, const PairBlock& results,
+                         OpenSums& sums, ThreadTally& tally);
     void keep_pair(std::size_t p, ThreadTally& tally);
     void add_kept_pair(LoadSum& sum, std::int32_t incidence_entry, double r_m) const;
     void add_rigid_loads(std::size_t k, LoadSum& sum);
