@@ -106,6 +106,7 @@ void ReferenceEngine::step() {
     open_sums_.resize(threads);
     if (split_.threads() != threads || split_.first(threads) != d.size()) split_.reset(threads, d.size());
 
+    const double started_s = omp_get_wtime();
 #pragma omp parallel
     {
         const auto team = static_cast<std::size_t>(omp_get_num_threads());
@@ -115,8 +116,10 @@ void ReferenceEngine::step() {
         else  // a smaller team than asked for: an even split of its own
             sweep(d.size() * thread / team, d.size() * (thread + 1) / team, tallies_[thread]);
     }
+    // The ranges move towards equal finishing times (a thread's wait at the
+    // sweep's barrier counts: the last thread has no pairs to keep before it).
     busy_s_.resize(threads);
-    for (std::size_t t = 0; t < threads; ++t) busy_s_[t] = tallies_[t].busy_s;
+    for (std::size_t t = 0; t < threads; ++t) busy_s_[t] = tallies_[t].finished_s - started_s;
     split_.rebalance(busy_s_);
     record_failures();
     sum_tool_loads();
@@ -136,7 +139,6 @@ void ReferenceEngine::step() {
 // tools: the order of a plain serial loop.
 // Called inside the parallel region.
 void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tally) {
-    const double start_s = omp_get_wtime();
     tally.failures.clear();
     tally.touching_pairs = 0;
     const std::vector<PairEntry>& pairs = list_.pairs();
@@ -161,9 +163,7 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
         }
     };
     open_up_to(first + kMoveBlock + span);
-    const double wait_from_s = omp_get_wtime();
 #pragma omp barrier
-    const double wait_to_s = omp_get_wtime();
     for (std::size_t k = first; k < std::min(end, first + span + 1); ++k)
         for (const std::int32_t e : list_.pairs_of(k)) {
             if (!(e & 1) || static_cast<std::size_t>(pairs[e >> 1].i) >= first) break;
@@ -185,7 +185,7 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
             add_rigid_loads(static_cast<std::size_t>(*next_near_rigid), sums[*next_near_rigid]);
         move_discs(block, block_end, sums);
     }
-    tally.busy_s = (wait_from_s - start_s) + (omp_get_wtime() - wait_to_s);
+    tally.finished_s = omp_get_wtime();
 }
 
 // The pairs (k, j) of the block's discs k in [block, block_end), through the

@@ -113,7 +113,7 @@ private:
         };
         std::vector<Failure> failures;
         std::size_t touching_pairs = 0;
-        double busy_s = 0.0;  // time spent on the step, waits left out
+        double finished_s = 0.0;  // when the thread was done with the step (omp_get_wtime)
     };
     std::vector<ThreadTally> tallies_;
     ThreadSplit split_;

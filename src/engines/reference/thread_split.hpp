@@ -1,7 +1,7 @@
 #pragma once
 // Which discs each thread sweeps. The cost of a disc is uneven (the discs by
 // the tools and in the cracks do more), so after each step the boundaries
-// move towards where each thread would have been busy for the same time.
+// move towards where each thread would have taken the same time.
 // The results do not depend on the boundaries (the kernel's sums run in one
 // order whatever the split: tests/engines/reference/kernel_order_test.cpp);
 // only the speed does.
@@ -17,7 +17,7 @@ public:
     std::size_t threads() const { return first_.empty() ? 0 : first_.size() - 1; }
     std::size_t first(std::size_t thread) const { return first_[thread]; }
 
-    // busy_s[t]: how long thread t worked on its discs this step (waits left out).
+    // busy_s[t]: how long thread t took over its discs this step.
     void rebalance(const std::vector<double>& busy_s);
 
 private:
