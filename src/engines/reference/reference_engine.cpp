@@ -242,8 +242,7 @@ void ReferenceEngine::keep_pair(std::size_t p, ThreadTally& tally) {
     bool intact = pair_intact_[p] != 0;
     ContactOutcome c;
     if (!evaluate_disc_pair(soil_, world_.discs, pair.i, pair.j, intact, list_.springs_N()[p], dt_s_, c)) {
-        results_.fn_N[p] = results_.fs_N[p] = results_.nx[p] = results_.ny[p] = 0.0;
-        results_.dashpots[p] = 0;
+        results_.dashpots[p] = PairResults::kApart;
         return;
     }
     if (c.force.failed != bonds::FailureMode::none) tally.failures.push_back({p, pair.bond, c.force.failed});
@@ -261,6 +260,7 @@ void ReferenceEngine::keep_pair(std::size_t p, ThreadTally& tally) {
 // names the pair, and whether the disc is its second disc j.
 [[gnu::always_inline]] inline void ReferenceEngine::add_kept_pair(LoadSum& sum, std::int32_t e, double r_m) const {
     const auto p = static_cast<std::size_t>(e >> 1);
+    if (results_.dashpots[p] == PairResults::kApart) return;
     // Disc j of a pair gets the opposite force and the lever -r (contact_law.hpp).
     const double side = (e & 1) ? -1.0 : 1.0;
     bonds::PairForce f;

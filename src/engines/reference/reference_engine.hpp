@@ -4,12 +4,13 @@
 // (v += dt F / m, then x += dt v) with each disc's own dashpot terms implicit
 // (bonds/implicit_damping.hpp).
 //
-// A step has two parallel phases. Each listed pair evaluates the law once and
-// keeps its result; then each disc gathers its pairs' results in ascending
-// order of the other disc (the order a serial loop over the sorted pair list
-// adds them), adds its walls and tools, and moves. No two threads write the
-// same number, and every sum runs in one fixed order, so a run gives the same
-// bits on any number of threads (docs/performance.md).
+// Each thread sweeps a range of discs in blocks of 64: the block's pairs go
+// through the law several at a time (pair_block.hpp), then each pair adds its
+// load to both its discs, and the block's discs, whose sums are then complete,
+// add their walls and tools and move. Every disc's sum runs in the order of a
+// plain serial loop (body, pairs by the other disc's index, walls, tools), and
+// no two threads write the same number, so a run gives the same bits on any
+// number of threads (docs/performance.md).
 #include <vector>
 
 #include "bonds/contact_law.hpp"
@@ -52,13 +53,13 @@ public:
     World take_world() { return std::move(world_); }
 
 private:
-    // What the law gave each listed pair this step, kept for the per-disc
-    // gather (structure of arrays, 33 bytes a pair, as the gather's speed is
-    // bound by reading them). A pair that is apart and unbonded keeps zeros,
-    // so the gather adds it without a branch. The dashpots that acted are
-    // coded: bits 0-1 the normal one (0 none, 1 eta_n, 2 eta_t), bit 2 the
-    // tangential one (eta_s).
+    // What the law gave a pair whose discs belong to two threads, kept from
+    // before the sweep's barrier until both discs add it. The dashpots that
+    // acted are coded: bits 0-1 the normal one (0 none, 1 eta_n, 2 eta_t), bit
+    // 2 the tangential one (eta_s); kApart marks a pair apart and unbonded,
+    // which adds nothing.
     struct PairResults {
+        static constexpr std::uint8_t kApart = 0xff;
         std::vector<double> fn_N, fs_N, nx, ny;  // scalar forces; contact normal, i towards j
         std::vector<std::uint8_t> dashpots;
         void resize(std::size_t n) {
