@@ -103,18 +103,22 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, std::size_t fir
         std::lower_bound(pairs_.begin(), pairs_.end(), static_cast<std::int32_t>(first),
                          [](const PairEntry& p, std::int32_t i) { return p.i < i; }) -
         pairs_.begin());
+    const double *x = d.x_m.data(), *y = d.y_m.data(), *r = d.r_m.data();
+    const std::int32_t *cell_start = cell_start_.data(), *cell_discs = cell_discs_.data();
+    const double skin_m = skin_m_;
     for (std::size_t i = first; i < end; ++i) {
         int cx, cy;
         grid.cell_of(d, i, cx, cy);
         out.candidates.clear();
+        const auto self = static_cast<std::int32_t>(i);
         for (int gy = std::max(0, cy - 1); gy <= std::min(grid.ny - 1, cy + 1); ++gy) {
             for (int gx = std::max(0, cx - 1); gx <= std::min(grid.nx - 1, cx + 1); ++gx) {
                 const int c = gy * grid.nx + gx;
-                for (std::int32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
-                    const std::int32_t j = cell_discs_[s];
-                    if (j <= static_cast<std::int32_t>(i)) continue;
-                    const double dx = d.x_m[j] - d.x_m[i], dy = d.y_m[j] - d.y_m[i];
-                    const double cutoff = d.r_m[i] + d.r_m[j] + skin_m_;
+                // A cell lists its discs in ascending order: those above i are at its end.
+                for (std::int32_t s = cell_start[c + 1]; s-- > cell_start[c] && cell_discs[s] > self;) {
+                    const std::int32_t j = cell_discs[s];
+                    const double dx = x[j] - x[i], dy = y[j] - y[i];
+                    const double cutoff = r[i] + r[j] + skin_m;
                     if (dx * dx + dy * dy < cutoff * cutoff) out.candidates.push_back(j);
                 }
             }
