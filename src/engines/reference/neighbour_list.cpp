@@ -45,7 +45,10 @@ void NeighbourList::rebuild(const Discs& d) {
     if (n == 0) {
         pairs_.clear();
         es_N_.clear();
-        build_incidence(0);
+        first_disc_.clear();
+        second_disc_.clear();
+        first_pair_.assign(1, 0);
+        max_span_ = 0;
         return;
     }
 
@@ -72,24 +75,46 @@ void NeighbourList::rebuild(const Discs& d) {
 
     // Each thread lists the pairs of a range of first discs; the ranges, one
     // after the other, are the list sorted by (i, j) whatever the threads.
+    // Then each copies its part into place and indexes it.
     found_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-    std::size_t parts = 0;
+    std::vector<std::size_t>& offsets = part_offsets_;
 #pragma omp parallel
     {
         const auto threads = static_cast<std::size_t>(omp_get_num_threads());
         const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-        if (thread == 0) parts = threads;
-        find_pairs(d, grid, n * thread / threads, n * (thread + 1) / threads, found_[thread]);
-    }
-    scratch_.clear();
-    scratch_es_N_.clear();
-    for (std::size_t t = 0; t < parts; ++t) {
-        scratch_.insert(scratch_.end(), found_[t].pairs.begin(), found_[t].pairs.end());
-        scratch_es_N_.insert(scratch_es_N_.end(), found_[t].es_N.begin(), found_[t].es_N.end());
+        const std::size_t first = n * thread / threads, end = n * (thread + 1) / threads;
+        FoundPairs& mine = found_[thread];
+        find_pairs(d, grid, first, end, mine);
+#pragma omp barrier
+#pragma omp single
+        {
+            offsets.assign(threads + 1, 0);
+            for (std::size_t t = 0; t < threads; ++t) offsets[t + 1] = offsets[t] + found_[t].pairs.size();
+            const std::size_t total = offsets[threads];
+            scratch_.resize(total);
+            scratch_es_N_.resize(total);
+            first_disc_.resize(total);
+            second_disc_.resize(total);
+            first_pair_.resize(n + 1);
+            first_pair_[n] = total;
+        }
+        std::size_t p = offsets[thread];
+        mine.max_span = 0;
+        for (std::size_t i = first, q = 0; i < end; ++i) {
+            first_pair_[i] = p;
+            for (; q < mine.pairs.size() && static_cast<std::size_t>(mine.pairs[q].i) == i; ++q, ++p) {
+                const PairEntry& e = mine.pairs[q];
+                scratch_[p] = e;
+                scratch_es_N_[p] = mine.es_N[q];
+                first_disc_[p] = e.i, second_disc_[p] = e.j;
+                mine.max_span = std::max(mine.max_span, static_cast<std::size_t>(e.j - e.i));
+            }
+        }
     }
     pairs_.swap(scratch_);
     es_N_.swap(scratch_es_N_);
-    build_incidence(n);
+    max_span_ = 0;
+    for (std::size_t t = 0; t + 1 < offsets.size(); ++t) max_span_ = std::max(max_span_, found_[t].max_span);
 }
 
 // The pairs whose first disc is in [first, end), sorted by (i, j), each with
@@ -137,42 +162,6 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, std::size_t fir
             out.pairs.push_back(entry);
             out.es_N.push_back(es_N);
         }
-    }
-}
-
-void NeighbourList::build_incidence(std::size_t n) {
-    first_disc_.resize(pairs_.size());
-    second_disc_.resize(pairs_.size());
-    max_span_ = 0;
-    for (std::size_t p = 0; p < pairs_.size(); ++p) {
-        first_disc_[p] = pairs_[p].i, second_disc_[p] = pairs_[p].j;
-        max_span_ = std::max(max_span_, static_cast<std::size_t>(pairs_[p].j - pairs_[p].i));
-    }
-    // Counting sort: for each disc, first the pairs where it is j (in
-    // ascending i, as the pair list is sorted by i), then those where it is i.
-    incidence_start_.assign(n + 1, 0);
-    first_pair_.assign(n + 1, 0);
-    for (const PairEntry& p : pairs_) ++first_pair_[p.i + 1];
-    for (std::size_t k = 1; k <= n; ++k) first_pair_[k] += first_pair_[k - 1];
-    std::vector<std::int32_t>& as_j = fill_;
-    as_j.assign(n, 0);
-    for (const PairEntry& p : pairs_) {
-        ++incidence_start_[p.i + 1];
-        ++incidence_start_[p.j + 1];
-        ++as_j[p.j];
-    }
-    for (std::size_t k = 1; k <= n; ++k) incidence_start_[k] += incidence_start_[k - 1];
-    incidence_.resize(2 * pairs_.size());
-    // as_j becomes the next free slot for k's "as j" entries; the "as i" ones follow them.
-    std::vector<std::int32_t> next_as_i(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        next_as_i[k] = incidence_start_[k] + as_j[k];
-        as_j[k] = incidence_start_[k];
-    }
-    for (std::size_t p = 0; p < pairs_.size(); ++p) {
-        const auto e = static_cast<std::int32_t>(p << 1);
-        incidence_[as_j[pairs_[p].j]++] = e | 1;
-        incidence_[next_as_i[pairs_[p].i]++] = e;
     }
 }
 

@@ -5,7 +5,6 @@
 // its history (bond index, and its tangential spring in a flat array beside
 // the list) across rebuilds.
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "state/world.hpp"
@@ -22,7 +21,7 @@ public:
     explicit NeighbourList(double skin_m) : skin_m_(skin_m) {}
 
     // Forgets every pair and its history (after discs were added or removed).
-    void reset() { pairs_.clear(); es_N_.clear(); x_at_build_.clear(); incidence_start_.clear(); }
+    void reset() { pairs_.clear(); es_N_.clear(); x_at_build_.clear(); first_pair_.clear(); }
     // Rebuilds if needed (or always when forced); returns true if it rebuilt.
     bool update(const Discs& discs, bool force = false);
 
@@ -30,15 +29,9 @@ public:
     // Pair p's tangential spring e_s (eq. 4 history), N.
     std::vector<double>& springs_N() { return es_N_; }
     const std::vector<double>& springs_N() const { return es_N_; }
-    // The pairs of disc k, in ascending order of the other disc (the order in
-    // which a loop over the sorted pair list reaches k): entry e names pair
-    // e >> 1, with k as its second disc j when e & 1.
     // The pairs whose first disc is k: [first_pair(k), first_pair(k + 1)).
     std::size_t first_pair(std::size_t k) const { return first_pair_[k]; }
     const std::size_t* first_pairs() const { return first_pair_.data(); }
-    std::span<const std::int32_t> pairs_of(std::size_t k) const {
-        return {incidence_.data() + incidence_start_[k], incidence_.data() + incidence_start_[k + 1]};
-    }
     const std::vector<PairEntry>& pairs() const { return pairs_; }
     // The pairs' discs as two flat arrays (for loops that run several pairs at once).
     const std::int32_t* first_discs() const { return first_disc_.data(); }
@@ -56,10 +49,10 @@ private:
         std::vector<PairEntry> pairs;
         std::vector<double> es_N;
         std::vector<std::int32_t> candidates;
+        std::size_t max_span = 0;
     };
     void rebuild(const Discs& discs);
     void find_pairs(const Discs& discs, const Grid& grid, std::size_t first, std::size_t end, FoundPairs& out) const;
-    void build_incidence(std::size_t disc_count);
     bool moved_too_far(const Discs& discs) const;
 
     double skin_m_;
@@ -68,8 +61,8 @@ private:
     std::vector<double> x_at_build_, y_at_build_;
     std::vector<std::int32_t> cell_start_, cell_discs_, cell_index_;
     std::vector<FoundPairs> found_;
-    std::vector<std::int32_t> incidence_start_, incidence_, fill_;
-    std::vector<std::size_t> first_pair_;
+    std::vector<std::int32_t> fill_;
+    std::vector<std::size_t> first_pair_, part_offsets_;
     std::vector<std::int32_t> first_disc_, second_disc_;
     std::size_t max_span_ = 0;
     std::int64_t builds_ = 0;

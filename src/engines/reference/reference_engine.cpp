@@ -164,11 +164,14 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
     };
     open_up_to(first + kMoveBlock + span);
 #pragma omp barrier
-    for (std::size_t k = first; k < std::min(end, first + span + 1); ++k)
-        for (const std::int32_t e : list_.pairs_of(k)) {
-            if (!(e & 1) || static_cast<std::size_t>(pairs[e >> 1].i) >= first) break;
-            add_kept_pair(sums[k], e, d.r_m[k]);
-        }
+    // Pairs from lower discs come first in a disc's sum; those from discs
+    // before `first` were kept, and are added here in the list's order, which
+    // is each disc's ascending order of the other disc.
+    const std::int32_t* second = list_.second_discs();
+    for (std::size_t p = list_.first_pair(first > span ? first - span : 0); p < list_.first_pair(first); ++p) {
+        const auto j = static_cast<std::size_t>(second[p]);
+        if (j >= first && j < end) add_kept_pair(sums[j], static_cast<std::int32_t>(p << 1 | 1), d.r_m[j]);
+    }
     PairBlock& results = pair_blocks_[thread];
     const std::vector<std::int32_t>& near_rigid = rigid_.near_any();
     auto next_near_rigid = std::lower_bound(near_rigid.begin(), near_rigid.end(), static_cast<std::int32_t>(first));
@@ -256,8 +259,8 @@ void ReferenceEngine::keep_pair(std::size_t p, ThreadTally& tally) {
                                                      (c.force.cs_Ns_per_m == 0.0 ? 0 : 4));
 }
 
-// A kept pair's share for one of its discs (radius r_m): incidence entry e
-// names the pair, and whether the disc is its second disc j.
+// A kept pair's share for one of its discs (radius r_m): e >> 1 names the
+// pair, and e & 1 says whether the disc is its second disc j.
 [[gnu::always_inline]] inline void ReferenceEngine::add_kept_pair(LoadSum& sum, std::int32_t e, double r_m) const {
     const auto p = static_cast<std::size_t>(e >> 1);
     if (results_.dashpots[p] == PairResults::kApart) return;

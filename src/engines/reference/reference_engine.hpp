@@ -80,7 +80,7 @@ private:
     void add_block_pairs(std::size_t block, std::size_t block_end, std::size_t end, const PairBlock& results,
                          OpenSums& sums, ThreadTally& tally);
     void keep_pair(std::size_t p, ThreadTally& tally);
-    void add_kept_pair(LoadSum& sum, std::int32_t incidence_entry, double r_m) const;
+    void add_kept_pair(LoadSum& sum, std::int32_t pair_and_side, double r_m) const;
     void add_rigid_loads(std::size_t k, LoadSum& sum);
     void move_discs(std::size_t first, std::size_t end, const OpenSums& sums);
     void record_failures();
