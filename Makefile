@@ -41,12 +41,13 @@ viewer-test-deps: deps
 test: viewer-test-deps build  # node first: CMake looks for it when it configures
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
-# Benchmarks (not part of make test): medians of 3 repetitions to bench/results.json.
+# Benchmarks (not part of make test): medians of 5 repetitions, interleaved in random order so that
+# the machine's drift spreads over all of them, to bench/results.json.
 bench: build
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target soilbin_bench
 	mkdir -p bench
-	$(BUILD_DIR)/soilbin_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
-	  --benchmark_out=bench/results.json --benchmark_out_format=json
+	$(BUILD_DIR)/soilbin_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
+	  --benchmark_report_aggregates_only=true --benchmark_out=bench/results.json --benchmark_out_format=json
 
 clean:
 	rm -rf $(BUILD_DIR)
