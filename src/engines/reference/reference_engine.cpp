@@ -131,12 +131,12 @@ void ReferenceEngine::step() {
 // load to both; a disc moves once all its pairs are in. A pair belongs to its
 // first disc i. Pairs reaching past `end` (their second disc belongs to a later
 // thread) are evaluated first and kept, before the barrier; after it, each
-// thread starts its discs' sums with what those pairs gave them. Then disc by
-// disc in ascending order: its pairs (k, j) are evaluated and added to k and
-// j; once a block of discs has passed, their pairs are all in (those with
-// lower discs came earlier), so they get their walls and tools and move. Every
-// disc's sum runs body, pairs in ascending order of the other disc, walls,
-// tools: the order of a plain serial loop.
+// thread starts its discs' sums with what those pairs gave them. Then block
+// by block: the block's pairs are evaluated, then added, disc k by disc k in
+// ascending order, to k and to j; once a block has passed, its discs' pairs
+// are all in (those with lower discs came earlier), so they get their walls
+// and tools and move. Every disc's sum runs body, pairs in ascending order of
+// the other disc, walls, tools: the order of a plain serial loop.
 // Called inside the parallel region.
 void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tally) {
     tally.failures.clear();
