@@ -11,7 +11,8 @@ void ThreadSplit::reset(std::size_t threads, std::size_t discs) {
 
 void ThreadSplit::rebalance(const std::vector<double>& busy_s) {
     const std::size_t threads = this->threads();
-    if (threads < 2 || busy_s.size() < threads) return;
+    // Fewer discs than threads: some ranges stay empty, as reset made them.
+    if (threads < 2 || busy_s.size() < threads || first_.back() < threads) return;
     double total_s = 0.0;
     for (std::size_t t = 0; t < threads; ++t) total_s += busy_s[t];
     if (!(total_s > 0.0)) return;
@@ -31,7 +32,7 @@ void ThreadSplit::rebalance(const std::vector<double>& busy_s) {
     }
     // Keep every range non-empty and in order.
     for (std::size_t b = 1; b < threads; ++b) next[b] = std::clamp(next[b], next[b - 1] + 1, first_.back() - (threads - b));
-    if (first_.back() >= threads) first_ = next;
+    first_ = next;
 }
 
 }  // namespace soilbin::reference

@@ -33,3 +33,13 @@ TEST_CASE("a thread split keeps every range in order and non-empty", "[threads]"
     CHECK(split.first(3) == 9);
     CHECK(split.first(2) > 6);  // it moved towards the expensive end
 }
+
+TEST_CASE("a thread split with fewer discs than threads leaves the spare ranges empty", "[threads]") {
+    ThreadSplit split;
+    split.reset(3, 2);
+    split.rebalance({1.0, 0.0, 2.0});
+    CHECK(split.first(0) == 0);
+    CHECK(split.first(1) == 0);
+    CHECK(split.first(2) == 1);
+    CHECK(split.first(3) == 2);
+}
