@@ -87,12 +87,12 @@ inline void add_pair_load(LoadSum& si, LoadSum& sj, bool implicit, const Contact
     dj.xw -= ctx * rj_m, dj.yw -= cty * rj_m, dj.ww += cs * rj_m * rj_m;  // lever -r_j
 }
 
-// A pair that is apart (centres at dist_sq_m2 squared) and not bonded: no
-// force, and its history is cleared.
-inline bool apart_and_unbonded(bool intact, double dist_sq_m2, double sum_radii_m, double& es_N) {
-    if (intact || dist_sq_m2 < sum_radii_m * sum_radii_m) return false;
-    es_N = 0.0;
-    return true;
+// Whether a disc pair (centres dist_sq_m2 apart, squared) has a force this
+// step: bonded, or close enough to touch. One that has not gets none, and its
+// history is cleared. (No branch inside, so that loops over many pairs can
+// use it and still run several pairs at once.)
+inline bool pair_acts(bool intact, double dist_sq_m2, double sum_radii_m) {
+    return intact | (dist_sq_m2 < sum_radii_m * sum_radii_m);
 }
 
 // The law on a disc pair's kinematics, and its load on disc i.
@@ -112,7 +112,10 @@ inline bool evaluate_disc_pair(const bonds::LawParams& law, const Discs& d, std:
                                bool& intact, double& es_N, double dt_s, ContactOutcome& out) {
     const double dx = d.x_m[j] - d.x_m[i], dy = d.y_m[j] - d.y_m[i];
     const double dist_sq = dx * dx + dy * dy;
-    if (apart_and_unbonded(intact, dist_sq, d.r_m[i] + d.r_m[j], es_N)) return false;
+    if (!pair_acts(intact, dist_sq, d.r_m[i] + d.r_m[j])) {
+        es_N = 0.0;
+        return false;
+    }
     const bonds::DiscPairKinematics k =
         bonds::disc_disc_kinematics(d.position(i), d.position(j), d.velocity(i), d.velocity(j), d.w_rad_per_s[i],
                                     d.w_rad_per_s[j], d.r_m[i], d.r_m[j], std::sqrt(dist_sq));

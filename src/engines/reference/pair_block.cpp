@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "bonds/pair_kinematics.hpp"
+#include "engines/common/disc_loads.hpp"
 #include "engines/reference/select_law.hpp"
 
 namespace soilbin::reference {
@@ -40,7 +41,7 @@ void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const Discs& 
         const bool bonded = intact[q] != 0;
         const SelectedForce f = select_pair_force(law, k.kin.delta_m, k.kin.sum_radii_m, k.kin.vn_m_per_s,
                                                   k.kin.vt_m_per_s, dt_s, es[q], bonded);
-        const bool adds = bonded | (dist_sq < k.kin.sum_radii_m * k.kin.sum_radii_m);
+        const bool adds = pair_acts(bonded, dist_sq, k.kin.sum_radii_m);
         nx[q] = k.frame.n.x;
         ny[q] = k.frame.n.y;
         delta[q] = k.kin.delta_m;

@@ -21,7 +21,7 @@ struct PairBlock {
     std::vector<double> cn_Ns_per_m, cs_Ns_per_m;
     std::vector<std::int32_t> failed;      // a bonds::FailureMode, on the step the bond breaks
     // 0 when the pair is apart and not bonded: it adds nothing, and its spring
-    // is cleared (apart_and_unbonded in engines/common/disc_loads.hpp).
+    // is cleared (pair_acts in engines/common/disc_loads.hpp).
     std::vector<std::int32_t> acts;
 
     void reserve(std::size_t n);
