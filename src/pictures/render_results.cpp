@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <stdexcept>
+
 
 #include "pictures/image_file.hpp"
 #include "pictures/run_plots.hpp"
@@ -36,6 +39,31 @@ double nice_full_scale(std::vector<double> values, double floor) {
     for (const double m : {1.0, 2.0, 5.0})
         if (m * power >= v) return m * power;
     return 10.0 * power;
+}
+
+// Runs the jobs on the OpenMP threads (each writes its own files, and cairo
+// draws on separate surfaces independently) and returns what they wrote, in
+// the jobs' order. If any throws, the first in that order is rethrown once all
+// have ended.
+using Job = std::function<std::vector<fs::path>()>;
+std::vector<fs::path> run_jobs(const std::vector<Job>& jobs) {
+    std::vector<std::vector<fs::path>> written(jobs.size());
+    std::vector<std::exception_ptr> failed(jobs.size());
+    const auto n = static_cast<std::ptrdiff_t>(jobs.size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+        try {
+            written[k] = jobs[k]();
+        } catch (...) {
+            failed[k] = std::current_exception();
+        }
+    }
+    std::vector<fs::path> all;
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+        if (failed[k]) std::rethrow_exception(failed[k]);
+        all.insert(all.end(), written[k].begin(), written[k].end());
+    }
+    return all;
 }
 
 }  // namespace
@@ -85,31 +113,36 @@ std::vector<fs::path> render_results(const fs::path& dir, const RenderOptions& o
     const fs::path pictures = dir / "pictures", plots = dir / "plots";
     fs::create_directories(pictures);
     fs::create_directories(plots);
-    std::vector<fs::path> written;
+    // The strip, the longest job, goes first so that the others fill in around it.
+    std::vector<Job> jobs;
     const std::size_t snapshots = run.snapshot_count();
     for (const ImageFormat format : formats(options)) {
+        if (snapshots > 0)
+            jobs.push_back([&, format] {
+                const double panel_w = kStripScale * map.width_px, panel_h = kStripScale * map.height_px;
+                const int height = static_cast<int>(std::ceil(snapshots * (panel_h + kStripGap_px) - kStripGap_px));
+                return std::vector<fs::path>{write_image(pictures / "strip", format,
+                                                         static_cast<int>(std::ceil(panel_w)), height,
+                                                         [&](cairo_t* cr) {
+                                                             for (std::size_t k = 0; k < snapshots; ++k) {
+                                                                 cairo_save(cr);
+                                                                 cairo_translate(cr, 0.0, k * (panel_h + kStripGap_px));
+                                                                 cairo_scale(cr, kStripScale, kStripScale);
+                                                                 draw_state(cr, run.states[k]);
+                                                                 cairo_restore(cr);
+                                                             }
+                                                         })};
+            });
         for (const DrawnState& st : run.states)
-            written.push_back(write_image(pictures / st.stem, format, map.width_px, map.height_px,
-                                          [&](cairo_t* cr) { draw_state(cr, st); }));
-        if (snapshots > 0) {
-            const double panel_w = kStripScale * map.width_px, panel_h = kStripScale * map.height_px;
-            const int height = static_cast<int>(std::ceil(snapshots * (panel_h + kStripGap_px) - kStripGap_px));
-            written.push_back(write_image(pictures / "strip", format, static_cast<int>(std::ceil(panel_w)), height,
-                                          [&](cairo_t* cr) {
-                                              for (std::size_t k = 0; k < snapshots; ++k) {
-                                                  cairo_save(cr);
-                                                  cairo_translate(cr, 0.0, k * (panel_h + kStripGap_px));
-                                                  cairo_scale(cr, kStripScale, kStripScale);
-                                                  draw_state(cr, run.states[k]);
-                                                  cairo_restore(cr);
-                                              }
-                                          }));
-        }
-        const auto plotted =
-            write_run_plots(plots, format, run.scenario, run.timeseries, run.initial, run.final_state().discs);
-        written.insert(written.end(), plotted.begin(), plotted.end());
+            jobs.push_back([&, format] {
+                return std::vector<fs::path>{write_image(pictures / st.stem, format, map.width_px, map.height_px,
+                                                         [&](cairo_t* cr) { draw_state(cr, st); })};
+            });
+        jobs.push_back([&, format] {
+            return write_run_plots(plots, format, run.scenario, run.timeseries, run.initial, run.final_state().discs);
+        });
     }
-    return written;
+    return run_jobs(jobs);
 }
 
 }  // namespace soilbin::pictures

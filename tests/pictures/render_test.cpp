@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include <cairo.h>
+#include <omp.h>
 
 #include "pictures/montage.hpp"
 #include "pictures/render_results.hpp"
@@ -200,6 +201,24 @@ TEST_CASE("colouring by displacement tints the moved disc at the top of the scal
     CHECK(moved[2] < moved[1] - 60);                    // yellow: the top of viridis
     CHECK(still[1] < still[0]);                         // purple: its foot
     CHECK(still[1] < still[2]);
+}
+
+TEST_CASE("the pictures drawn on several threads are those of one thread, byte for byte, listed in one order",
+          "[pictures][render]") {
+    const fs::path dir = hand_made_results("5");
+    const int threads = omp_get_max_threads();
+    auto render_with = [&](int n) {
+        omp_set_num_threads(n);
+        const auto written = render_results(dir, RenderOptions{});
+        std::vector<std::string> files;
+        for (const fs::path& f : written) files.push_back(f.string() + "\n" + read_text(f));
+        return files;
+    };
+    const auto one = render_with(1);
+    const auto several = render_with(3);
+    omp_set_num_threads(threads);
+    REQUIRE(one.size() == 8);
+    CHECK(one == several);
 }
 
 TEST_CASE("a results folder without snapshots gets the final picture and the plots", "[pictures][render]") {
