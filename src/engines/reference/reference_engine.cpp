@@ -144,14 +144,15 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
     const std::vector<PairEntry>& pairs = list_.pairs();
     const Discs& d = world_.discs;
     const auto reaches_past_end = [&](std::size_t p) { return static_cast<std::size_t>(pairs[p].j) >= end; };
-    for (std::size_t k = first; k < end; ++k)
+    const std::size_t span = list_.max_span();
+    // Only the last `span` discs have pairs that can reach past the end.
+    for (std::size_t k = end > first + span ? end - span : first; k < end; ++k)
         for (std::size_t p = list_.first_pair(k + 1); p-- > list_.first_pair(k) && reaches_past_end(p);)
             keep_pair(p, tally);
 
     // A disc's sum opens with its body load, before the first pair reaching it.
     const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num());
     OpenSums& sums = open_sums_[thread];
-    const std::size_t span = list_.max_span();
     sums.reserve(kMoveBlock + span + 1);
     std::size_t opened = first;
     const auto open_up_to = [&](std::size_t k_end) {
