@@ -15,8 +15,16 @@ bool NeighbourList::update(const Discs& discs, bool force) {
     return false;
 }
 
+bool NeighbourList::update(const Discs& discs, bool force, double worst_move_sq_m2) {
+    if (force || discs.size() != x_at_build_.size() || worst_move_sq_m2 > rebuild_move_sq_m2()) {
+        rebuild(discs);
+        return true;
+    }
+    return false;
+}
+
 bool NeighbourList::moved_too_far(const Discs& d) const {
-    const double limit_sq = 0.25 * skin_m_ * skin_m_;
+    const double limit_sq = rebuild_move_sq_m2();
     const double *x = d.x_m.data(), *y = d.y_m.data(), *x0 = x_at_build_.data(), *y0 = y_at_build_.data();
     double worst_sq = 0.0;  // the largest squared move, found without an early exit so that it runs several discs at once
 #pragma omp simd reduction(max : worst_sq)

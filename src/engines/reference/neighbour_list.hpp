@@ -24,6 +24,12 @@ public:
     void reset() { pairs_.clear(); es_N_.clear(); x_at_build_.clear(); first_pair_.clear(); }
     // Rebuilds if needed (or always when forced); returns true if it rebuilt.
     bool update(const Discs& discs, bool force = false);
+    // The same, for a caller that has tracked the largest squared move of any
+    // disc since the last build (x - x_at_build, y - y_at_build) itself.
+    bool update(const Discs& discs, bool force, double worst_move_sq_m2);
+    // Where the discs were at the last build, m.
+    const double* x_at_build() const { return x_at_build_.data(); }
+    const double* y_at_build() const { return y_at_build_.data(); }
 
     std::vector<PairEntry>& pairs() { return pairs_; }
     // Pair p's tangential spring e_s (eq. 4 history), N.
@@ -54,6 +60,7 @@ private:
     void rebuild(const Discs& discs);
     void find_pairs(const Discs& discs, const Grid& grid, std::size_t first, std::size_t end, FoundPairs& out) const;
     bool moved_too_far(const Discs& discs) const;
+    double rebuild_move_sq_m2() const { return 0.25 * skin_m_ * skin_m_; }  // half the skin, squared
 
     double skin_m_;
     std::vector<PairEntry> pairs_, scratch_;

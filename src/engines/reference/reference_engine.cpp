@@ -76,13 +76,16 @@ void ReferenceEngine::link_bonds_to_pairs() {
 void ReferenceEngine::find_intact_pairs() {
     const auto& pairs = list_.pairs();
     pair_intact_.resize(pairs.size());
-    for (std::size_t p = 0; p < pairs.size(); ++p)
+    const auto n = static_cast<std::ptrdiff_t>(pairs.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t p = 0; p < n; ++p)
         pair_intact_[p] = pairs[p].bond >= 0 && world_.bonds.intact(pairs[p].bond);
 }
 
 void ReferenceEngine::update_neighbours(bool force) {
     const Discs& d = world_.discs;
-    if (list_.update(d, force)) {
+    const bool rebuilt = worst_move_sq_m2_ < 0.0 ? list_.update(d, force) : list_.update(d, force, worst_move_sq_m2_);
+    if (rebuilt) {
         results_.resize(list_.pairs().size());
         find_intact_pairs();
         r_max_m_ = d.size() ? *std::max_element(d.r_m.begin(), d.r_m.end()) : 0.0;
@@ -102,6 +105,7 @@ void ReferenceEngine::step() {
     for (std::size_t t = 0; t < world_.tools.size(); ++t) tool_boxes_[t] = tool_box(world_.tools[t]);
     const auto threads = static_cast<std::size_t>(omp_get_max_threads());
     tallies_.resize(threads);
+    for (ThreadTally& tally : tallies_) tally.worst_move_sq_m2 = 0.0;  // a smaller team leaves some unswept
     pair_blocks_.resize(threads);
     open_sums_.resize(threads);
     if (split_.threads() != threads || split_.first(threads) != d.size()) split_.reset(threads, d.size());
@@ -121,6 +125,8 @@ void ReferenceEngine::step() {
     busy_s_.resize(threads);
     for (std::size_t t = 0; t < threads; ++t) busy_s_[t] = tallies_[t].finished_s - started_s;
     split_.rebalance(busy_s_);
+    worst_move_sq_m2_ = 0.0;
+    for (std::size_t t = 0; t < threads; ++t) worst_move_sq_m2_ = std::max(worst_move_sq_m2_, tallies_[t].worst_move_sq_m2);
     record_failures();
     sum_tool_loads();
     advance_tools_and_clock(world_, dt_s_, tools_frozen_);
@@ -187,7 +193,7 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
         for (; next_near_rigid != near_rigid.end() && static_cast<std::size_t>(*next_near_rigid) < block_end;
              ++next_near_rigid)
             add_rigid_loads(static_cast<std::size_t>(*next_near_rigid), sums[*next_near_rigid]);
-        move_discs(block, block_end, sums);
+        tally.worst_move_sq_m2 = std::max(tally.worst_move_sq_m2, move_discs(block, block_end, sums));
     }
     tally.finished_s = omp_get_wtime();
 }
@@ -333,8 +339,9 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
 // The semi-implicit update of discs [first, end) (at most kMoveBlock) from
 // their complete loads, several discs at a time: the sums are first laid out
 // as arrays, and the update has no branch. Each lane does the scalar
-// operations in the scalar order, so the bits are the same.
-void ReferenceEngine::move_discs(std::size_t first, std::size_t end, const OpenSums& sums) {
+// operations in the scalar order, so the bits are the same. Returns the
+// largest squared move of these discs since the pair list's build.
+double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const OpenSums& sums) {
     const std::size_t n = end - first;
     alignas(64) double fx[kMoveBlock], fy[kMoveBlock], torque[kMoveBlock];
     alignas(64) double xx[kMoveBlock], xy[kMoveBlock], yy[kMoveBlock], xw[kMoveBlock], yw[kMoveBlock],
@@ -356,8 +363,10 @@ void ReferenceEngine::move_discs(std::size_t first, std::size_t end, const OpenS
     std::copy_n(fx, n, d.fx_N.data() + first);
     std::copy_n(fy, n, d.fy_N.data() + first);
     std::copy_n(torque, n, d.torque_Nm.data() + first);
+    const double *x0 = list_.x_at_build() + first, *y0 = list_.y_at_build() + first;
     const double dt = dt_s_;
-#pragma omp simd
+    double worst_sq = 0.0;
+#pragma omp simd reduction(max : worst_sq)
     for (std::size_t b = 0; b < n; ++b) {
         const bonds::DampingMatrix damping{xx[b], xy[b], yy[b], xw[b], yw[b], ww[b]};
         const bonds::VelocityIncrement du =
@@ -369,7 +378,10 @@ void ReferenceEngine::move_discs(std::size_t first, std::size_t end, const OpenS
         x[b] += dt * vx[b];
         y[b] += dt * vy[b];
         angle[b] += dt * w[b];
+        const double mx = x[b] - x0[b], my = y[b] - y0[b];
+        worst_sq = std::max(worst_sq, mx * mx + my * my);
     }
+    return worst_sq;
 }
 
 // The tools' loads, summed over their discs in ascending order, whatever the threads.

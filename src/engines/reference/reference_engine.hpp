@@ -82,7 +82,7 @@ private:
     void keep_pair(std::size_t p, ThreadTally& tally);
     void add_kept_pair(LoadSum& sum, std::int32_t pair_and_side, double r_m) const;
     void add_rigid_loads(std::size_t k, LoadSum& sum);
-    void move_discs(std::size_t first, std::size_t end, const OpenSums& sums);
+    double move_discs(std::size_t first, std::size_t end, const OpenSums& sums);
     void record_failures();
     void sum_tool_loads();
     void link_bonds_to_pairs();
@@ -98,6 +98,10 @@ private:
     bool implicit_damping_;
     bool tools_frozen_ = false;
     NeighbourList list_;
+    // The largest squared move of any disc since the list's build, tallied by
+    // the last step's sweep (discs move only in step()); negative before the
+    // first step, when the list scans the discs itself.
+    double worst_move_sq_m2_ = -1.0;
     RigidNeighbours rigid_;
     PairResults results_;          // only pairs whose discs belong to two threads
     double r_max_m_ = 0.0;         // largest radius, found when the pair list is rebuilt
@@ -115,6 +119,7 @@ private:
         std::vector<Failure> failures;
         std::size_t touching_pairs = 0;
         double finished_s = 0.0;  // when the thread was done with the step (omp_get_wtime)
+        double worst_move_sq_m2 = 0.0;  // the largest squared move of its discs since the list's build
     };
     std::vector<ThreadTally> tallies_;
     ThreadSplit split_;

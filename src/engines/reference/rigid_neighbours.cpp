@@ -22,8 +22,13 @@ void RigidNeighbours::rebuild_tools(const Discs& d, const std::vector<Tool>& too
                                     std::vector<std::vector<double>>& tool_es_N) {
     ++tool_builds_;
     const double margin_m = 2.0 * skin_m_;
-    tool_slot_.assign(tools.size(), std::vector<std::int32_t>(d.size(), -1));
-    tool_discs_.assign(tools.size(), {});
+    // Refilled in place: a rebuild allocates nothing once the sizes settle.
+    tool_slot_.resize(tools.size());
+    tool_discs_.resize(tools.size());
+    for (std::size_t t = 0; t < tools.size(); ++t) {
+        tool_slot_[t].assign(d.size(), -1);
+        tool_discs_[t].clear();
+    }
     tool_offset_at_build_m_.resize(tools.size());
     for (std::size_t t = 0; t < tools.size(); ++t) {
         const Tool& tool = tools[t];
