@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include <omp.h>
 
@@ -12,6 +13,18 @@
 namespace soilbin::reference {
 
 namespace {
+// One turn of waiting on another thread's flag; now and then it gives the
+// core away, in case that thread is waiting for one (more threads than cores).
+inline void pause(std::uint64_t& turns) {
+    if (++turns % 1024 == 0) {
+        std::this_thread::yield();
+        return;
+    }
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
 // Discs that move together: their update runs several at a time.
 constexpr std::size_t kMoveBlock = 64;
 
@@ -110,18 +123,25 @@ void ReferenceEngine::step() {
     open_sums_.resize(threads);
     if (split_.threads() != threads || split_.first(threads) != d.size()) split_.reset(threads, d.size());
 
+    if (ready_threads_ != threads) {
+        ready_ = std::make_unique<ReadyFlag[]>(threads);
+        ready_threads_ = threads;
+    }
+    ++step_serial_;
+
     const double started_s = omp_get_wtime();
 #pragma omp parallel
     {
         const auto team = static_cast<std::size_t>(omp_get_num_threads());
         const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-        if (team == threads)
-            sweep(split_.first(thread), split_.first(thread + 1), tallies_[thread]);
-        else  // a smaller team than asked for: an even split of its own
-            sweep(d.size() * thread / team, d.size() * (thread + 1) / team, tallies_[thread]);
+        // A smaller team than asked for splits the discs evenly.
+        const auto first_of = [&](std::size_t t) {
+            return team == threads ? split_.first(t) : d.size() * t / team;
+        };
+        sweep(thread, team, first_of, tallies_[thread]);
     }
-    // The ranges move towards equal finishing times (a thread's wait at the
-    // sweep's barrier counts: the last thread has no pairs to keep before it).
+    // The ranges move towards equal finishing times (a thread's evaluation of
+    // the pairs reaching into its range counts).
     busy_s_.resize(threads);
     for (std::size_t t = 0; t < threads; ++t) busy_s_[t] = tallies_[t].finished_s - started_s;
     split_.rebalance(busy_s_);
@@ -132,32 +152,29 @@ void ReferenceEngine::step() {
     advance_tools_and_clock(world_, dt_s_, tools_frozen_);
 }
 
-// One thread's share of a step: the discs [first, end). Every pair is
-// evaluated while both its discs are still where the step began, and adds its
-// load to both; a disc moves once all its pairs are in. A pair belongs to its
-// first disc i. Pairs reaching past `end` (their second disc belongs to a later
-// thread) are evaluated first and kept, before the barrier; after it, each
-// thread starts its discs' sums with what those pairs gave them. Then block
+// One thread's share of a step: the discs [first, end) of range `thread`.
+// Every pair is evaluated while both its discs are still where the step
+// began, and adds its load to both; a disc moves once all its pairs are in. A
+// pair belongs to its first disc i, except one reaching into this range from
+// an earlier one (i before `first`): the thread of j evaluates and keeps it,
+// first thing, and then flags that it has (ready_). The thread of i waits for
+// that flag before it adds the kept pairs to its last discs and moves them;
+// a thread never waits for an earlier one, so no barrier is needed. Then block
 // by block: the block's pairs are evaluated, then added, disc k by disc k in
 // ascending order, to k and to j; once a block has passed, its discs' pairs
 // are all in (those with lower discs came earlier), so they get their walls
 // and tools and move. Every disc's sum runs body, pairs in ascending order of
 // the other disc, walls, tools: the order of a plain serial loop.
 // Called inside the parallel region.
-void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tally) {
+template <class FirstOf>
+void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf& first_of, ThreadTally& tally) {
+    const std::size_t first = first_of(thread), end = first_of(thread + 1);
     tally.failures.clear();
     tally.touching_pairs = 0;
-    const std::vector<PairEntry>& pairs = list_.pairs();
     const Discs& d = world_.discs;
-    const auto reaches_past_end = [&](std::size_t p) { return static_cast<std::size_t>(pairs[p].j) >= end; };
     const std::size_t span = list_.max_span();
-    // Only the last `span` discs have pairs that can reach past the end.
-    for (std::size_t k = end > first + span ? end - span : first; k < end; ++k)
-        for (std::size_t p = list_.first_pair(k + 1); p-- > list_.first_pair(k) && reaches_past_end(p);)
-            keep_pair(p, tally);
 
     // A disc's sum opens with its body load, before the first pair reaching it.
-    const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num());
     OpenSums& sums = open_sums_[thread];
     sums.reserve(kMoveBlock + span + 1);
     std::size_t opened = first;
@@ -170,20 +187,33 @@ void ReferenceEngine::sweep(std::size_t first, std::size_t end, ThreadTally& tal
         }
     };
     open_up_to(first + kMoveBlock + span);
-#pragma omp barrier
     // Pairs from lower discs come first in a disc's sum; those from discs
-    // before `first` were kept, and are added here in the list's order, which
+    // before `first` are evaluated here and added in the list's order, which
     // is each disc's ascending order of the other disc.
     const std::int32_t* second = list_.second_discs();
     for (std::size_t p = list_.first_pair(first > span ? first - span : 0); p < list_.first_pair(first); ++p) {
         const auto j = static_cast<std::size_t>(second[p]);
-        if (j >= first && j < end) add_kept_pair(sums[j], static_cast<std::int32_t>(p << 1 | 1), d.r_m[j]);
+        if (j < first || j >= end) continue;
+        keep_pair(p, tally);
+        add_kept_pair(sums[j], static_cast<std::int32_t>(p << 1 | 1), d.r_m[j]);
     }
+    ready_[thread].step.store(step_serial_, std::memory_order_release);
+    // The later threads that evaluate pairs of this range's last discs.
+    const auto wait_for_kept_pairs = [&] {
+        std::uint64_t turns = 0;
+        for (std::size_t t = thread + 1; t < team && first_of(t) < end + span; ++t)
+            while (ready_[t].step.load(std::memory_order_acquire) != step_serial_) pause(turns);
+    };
     PairBlock& results = pair_blocks_[thread];
     const std::vector<std::int32_t>& near_rigid = rigid_.near_any();
     auto next_near_rigid = std::lower_bound(near_rigid.begin(), near_rigid.end(), static_cast<std::int32_t>(first));
+    bool waited = false;
     for (std::size_t block = first; block < end; block += kMoveBlock) {
         const std::size_t block_end = std::min(end, block + kMoveBlock);
+        if (!waited && block_end + span > end) {  // from here on, discs may have pairs reaching past the end
+            wait_for_kept_pairs();
+            waited = true;
+        }
         open_up_to(block_end + span);
         const std::size_t block_pair = list_.first_pair(block);
         evaluate_pair_block(soil_, dt_s_, d, pair_intact_.data(), list_, block_pair, list_.first_pair(block_end),

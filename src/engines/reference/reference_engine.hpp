@@ -11,6 +11,8 @@
 // plain serial loop (body, pairs by the other disc's index, walls, tools), and
 // no two threads write the same number, so a run gives the same bits on any
 // number of threads (docs/performance.md).
+#include <atomic>
+#include <memory>
 #include <vector>
 
 #include "bonds/contact_law.hpp"
@@ -53,8 +55,8 @@ public:
     World take_world() { return std::move(world_); }
 
 private:
-    // What the law gave a pair whose discs belong to two threads, kept from
-    // before the sweep's barrier until both discs add it. The dashpots that
+    // What the law gave a pair whose discs belong to two threads, kept by the
+    // thread of its second disc until both discs add it. The dashpots that
     // acted are coded: bits 0-1 the normal one (0 none, 1 eta_n, 2 eta_t), bit
     // 2 the tangential one (eta_s); kApart marks a pair apart and unbonded,
     // which adds nothing.
@@ -76,7 +78,8 @@ private:
     // and the rigid lists with it; sizes the per-step buffers.
     void update_neighbours(bool force = false);
     struct ThreadTally;
-    void sweep(std::size_t first_disc, std::size_t end_disc, ThreadTally& tally);
+    template <class FirstOf>
+    void sweep(std::size_t thread, std::size_t team, const FirstOf& first_of, ThreadTally& tally);
     void add_block_pairs(std::size_t block, std::size_t block_end, std::size_t end, const PairBlock& results,
                          OpenSums& sums, ThreadTally& tally);
     void keep_pair(std::size_t p, ThreadTally& tally);
@@ -122,6 +125,14 @@ private:
         double worst_move_sq_m2 = 0.0;  // the largest squared move of its discs since the list's build
     };
     std::vector<ThreadTally> tallies_;
+    // Per thread: the last step (step_serial_) for which it has evaluated the
+    // pairs reaching into its range from earlier threads' discs.
+    struct alignas(64) ReadyFlag {
+        std::atomic<std::uint64_t> step{0};
+    };
+    std::unique_ptr<ReadyFlag[]> ready_;
+    std::size_t ready_threads_ = 0;
+    std::uint64_t step_serial_ = 0;
     ThreadSplit split_;
     std::vector<double> busy_s_;
     std::vector<PairBlock> pair_blocks_;  // one per thread
