@@ -205,7 +205,7 @@ TEST_CASE("colouring by displacement tints the moved disc at the top of the scal
 
 TEST_CASE("the pictures drawn on several threads are those of one thread, byte for byte, listed in one order",
           "[pictures][render]") {
-    const fs::path dir = hand_made_results("5");
+    const fs::path dir = hand_made_results("7");
     const int threads = omp_get_max_threads();
     auto render_with = [&](int n) {
         omp_set_num_threads(n);
