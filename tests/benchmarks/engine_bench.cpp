@@ -14,6 +14,8 @@
 #include "scenario/load_scenario.hpp"
 #include "simulation/prepare_packing.hpp"
 
+#include "summary_reporter.hpp"
+
 using namespace soilbin;
 
 namespace {
@@ -81,4 +83,11 @@ BENCHMARK(BM_box2d_paper)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime
 // Arg: 0, 1, 2 for the 13k, 52k and 210k bins (scenarios/scaling/).
 BENCHMARK(BM_reference_scaling)->ArgName("bin")->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    soilbin::bench::SummaryReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    benchmark::Shutdown();
+    return 0;
+}

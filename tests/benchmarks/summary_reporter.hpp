@@ -1,0 +1,68 @@
+#pragma once
+// `make bench`'s console output, then a short table: one line per benchmark
+// with its median (over the repetitions) particle-steps per second and ns per
+// particle-step, the scaling series' cost per step relative to its first bin,
+// and the speed targets for the reference engine on the paper bed.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace soilbin::bench {
+
+class SummaryReporter : public benchmark::ConsoleReporter {
+public:
+    void ReportRuns(const std::vector<Run>& runs) override {
+        ConsoleReporter::ReportRuns(runs);
+        for (const Run& run : runs) {
+            // With repetitions, the medians; with one, the run itself.
+            const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+            const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
+            if (!(median || single) || run.error_occurred) continue;
+            rows_.push_back({run.run_name.function_name + (run.run_name.args.empty() ? "" : "/" + run.run_name.args),
+                             counter(run, "discs"), counter(run, "particle_steps_per_s"),
+                             counter(run, "ns_per_particle_step")});
+        }
+    }
+
+    void Finalize() override {
+        ConsoleReporter::Finalize();
+        std::printf("\n%-34s %9s %22s %17s %13s\n", "benchmark (medians)", "discs", "M particle-steps/s",
+                    "ns/particle-step", "step cost");
+        const Row* first_bin = nullptr;
+        for (const Row& row : rows_) {
+            std::string cost;
+            if (row.name.rfind("BM_reference_scaling", 0) == 0) {
+                if (!first_bin) first_bin = &row;
+                // Per step, relative to the first bin: (discs x ns per particle-step) / the same for bin 0.
+                char text[64];
+                std::snprintf(text, sizeof text, "%.2fx for %.2fx", row.discs * row.ns / (first_bin->discs * first_bin->ns),
+                              row.discs / first_bin->discs);
+                cost = text;
+            }
+            std::printf("%-34s %9.0f %22.2f %17.1f %13s\n", row.name.c_str(), row.discs, row.rate * 1e-6, row.ns,
+                        cost.c_str());
+        }
+        for (const auto& [name, target] : {std::pair{"BM_reference_paper/threads:1", 25e6},
+                                           std::pair{"BM_reference_paper/threads:2", 50e6}})
+            for (const Row& row : rows_)
+                if (row.name == name)
+                    std::printf("target %s: %.0f M particle-steps/s, measured %.2f M: %s\n", name, target * 1e-6,
+                                row.rate * 1e-6, row.rate >= target ? "met" : "not met");
+        std::fflush(stdout);
+    }
+
+private:
+    struct Row {
+        std::string name;
+        double discs, rate, ns;
+    };
+    static double counter(const Run& run, const char* name) {
+        const auto it = run.counters.find(name);
+        return it == run.counters.end() ? 0.0 : it->second.value;
+    }
+    std::vector<Row> rows_;
+};
+
+}  // namespace soilbin::bench
