@@ -5,6 +5,7 @@
 // and the speed targets for the reference engine on the paper bed.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -28,6 +29,8 @@ public:
 
     void Finalize() override {
         ConsoleReporter::Finalize();
+        // The repetitions ran interleaved; the table goes by name (the scaling bins in order).
+        std::sort(rows_.begin(), rows_.end(), [](const Row& a, const Row& b) { return a.name < b.name; });
         std::printf("\n%-34s %9s %22s %17s %13s\n", "benchmark (medians)", "discs", "M particle-steps/s",
                     "ns/particle-step", "step cost");
         const Row* first_bin = nullptr;
