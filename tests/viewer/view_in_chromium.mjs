@@ -119,8 +119,9 @@ try {
     const l = document.getElementById("legend").getBoundingClientRect(), c = document.getElementById("bin").getBoundingClientRect();
     return { x0: l.left - c.left, y0: l.top - c.top, x1: l.right - c.left, y1: l.bottom - c.top };
   });
-  const pixels = await page.evaluate(async ([a, b, legend]) => {
-    const load = async (b64) => {
+  // A screenshot (PNG, base64) decoded in the page: its RGBA bytes and its width in pixels.
+  await page.evaluate(() => {
+    window.pngPixels = async (b64) => {
       const img = new Image();
       img.src = "data:image/png;base64," + b64;
       await img.decode();
@@ -129,11 +130,12 @@ try {
       c.height = img.height;
       const g = c.getContext("2d");
       g.drawImage(img, 0, 0);
-      imageWidth = c.width;
-      return g.getImageData(0, 0, c.width, c.height).data;
+      return { data: g.getImageData(0, 0, c.width, c.height).data, width: c.width };
     };
-    let imageWidth = 0;
-    const pa = await load(a), pb = await load(b);
+  });
+  const pixels = await page.evaluate(async ([a, b, legend]) => {
+    const shotA = await window.pngPixels(a), shotB = await window.pngPixels(b);
+    const pa = shotA.data, pb = shotB.data, imageWidth = shotA.width;
     // Vermilion, blue and green of src/pictures/colours.hpp, within a little antialiasing.
     const modes = [[214, 94, 0], [0, 115, 179], [0, 158, 115]];
     const isMode = (p, i) => modes.some((m) => Math.abs(p[i] - m[0]) + Math.abs(p[i + 1] - m[1]) + Math.abs(p[i + 2] - m[2]) < 30);
@@ -172,18 +174,10 @@ try {
   }
   const screen = await page.evaluate((cs) => cs.map((c) => soilbinViewer.worldToScreen(c.x, c.y)), centres);
   const colourCheck = await page.evaluate(async ([b64, centres, screen]) => {
-    const img = new Image();
-    img.src = "data:image/png;base64," + b64;
-    await img.decode();
-    const c = document.createElement("canvas");
-    c.width = img.width;
-    c.height = img.height;
-    const g = c.getContext("2d");
-    g.drawImage(img, 0, 0);
-    const px = g.getImageData(0, 0, c.width, c.height).data;
+    const { data: px, width } = await window.pngPixels(b64);
     let match = 0, moved = 0, movedMatch = 0;
     centres.forEach((d, k) => {
-      const i = 4 * (Math.floor(screen[k][1]) * c.width + Math.floor(screen[k][0]));
+      const i = 4 * (Math.floor(screen[k][1]) * width + Math.floor(screen[k][0]));
       const ok = Math.abs(px[i] - d.colour[0]) + Math.abs(px[i + 1] - d.colour[1]) + Math.abs(px[i + 2] - d.colour[2]) <= 6;
       match += ok;
       if (d.bucket > 0) { moved++; movedMatch += ok; }
