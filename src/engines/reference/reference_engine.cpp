@@ -15,7 +15,7 @@ namespace soilbin::reference {
 namespace {
 // One turn of waiting on another thread's flag; now and then it gives the
 // core away, in case that thread is waiting for one (more threads than cores).
-inline void pause(std::uint64_t& turns) {
+inline void wait_a_turn(std::uint64_t& turns) {
     if (++turns % 1024 == 0) {
         std::this_thread::yield();
         return;
@@ -202,7 +202,7 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
     const auto wait_for_kept_pairs = [&] {
         std::uint64_t turns = 0;
         for (std::size_t t = thread + 1; t < team && first_of(t) < end + span; ++t)
-            while (ready_[t].step.load(std::memory_order_acquire) != step_serial_) pause(turns);
+            while (ready_[t].step.load(std::memory_order_acquire) != step_serial_) wait_a_turn(turns);
     };
     PairBlock& results = pair_blocks_[thread];
     const std::vector<std::int32_t>& near_rigid = rigid_.near_any();
