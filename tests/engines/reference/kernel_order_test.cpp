@@ -133,16 +133,25 @@ TEST_CASE("the reference kernel steps bit for bit as a plain loop over every pai
     require_same_state(engine.world(), plain.world());
 }
 
-TEST_CASE("the reference kernel gives the same bits on 1, 2 and 3 threads", "[reference]") {
-    std::vector<World> ends;
-    for (const int threads : {1, 2, 3}) {
+// Eight threads: more than this machine's cores, and ranges shorter than the
+// longest pair's reach, so a thread waits on several later ones. Then a team
+// the runtime may make smaller than asked for (dynamic threads).
+TEST_CASE("the reference kernel gives the same bits on 1, 2, 3 and 8 threads, and in a smaller team than asked",
+          "[reference]") {
+    const auto run = [](int threads, bool dynamic) {
         omp_set_num_threads(threads);
+        omp_set_dynamic(dynamic);
         reference::ReferenceEngine engine(small_bin(), bonded_bed());
         for (int k = 0; k < kSteps; ++k) engine.step();
-        ends.push_back(engine.world());
+        omp_set_dynamic(0);
+        omp_set_num_threads(1);
+        return engine.world();
+    };
+    const World one = run(1, false);
+    REQUIRE(one.bonds.broken_total() > 0);
+    for (const int threads : {2, 3, 8}) {
+        INFO(threads << " threads");
+        require_same_state(run(threads, false), one);
     }
-    omp_set_num_threads(1);
-    REQUIRE(ends[0].bonds.broken_total() > 0);
-    require_same_state(ends[1], ends[0]);
-    require_same_state(ends[2], ends[0]);
+    require_same_state(run(8, true), one);
 }
