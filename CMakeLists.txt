@@ -133,6 +133,9 @@ if(benchmark_FOUND)
   target_link_libraries(soilbin_bench PRIVATE soilbin_core benchmark::benchmark)
   target_compile_definitions(soilbin_bench PRIVATE SOILBIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+# A kernel change's speed and bits side by side (docs/performance.md); built by `make bench`.
+add_executable(soilbin_step_hash EXCLUDE_FROM_ALL tests/benchmarks/step_hash.cpp)
+target_link_libraries(soilbin_step_hash PRIVATE soilbin_core)
 
 if(SOILBIN_TESTS)
   enable_testing()
