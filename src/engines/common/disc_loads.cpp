@@ -16,11 +16,6 @@ void DiscLoads::add_body_loads(const Discs& d, double gravity_m_per_s2, double g
                       gamma_per_s);
 }
 
-void DiscLoads::add(std::size_t k, const ContactOutcome& c, Vec2 force_N, double torque_Nm, double lever_m) {
-    add_contact_load(sums_[k], implicit_, c.frame.n, c.force.cn_Ns_per_m, c.force.cs_Ns_per_m, force_N, torque_Nm,
-                     lever_m);
-}
-
 bool DiscLoads::add_disc_pair(const bonds::LawParams& law, const Discs& d, bonds::BondTable& table, std::int32_t i,
                               std::int32_t j, std::int32_t bond, double& es_N, double time_s, double dt_s) {
     bool intact = bond >= 0 && table.intact(bond);
@@ -35,7 +30,7 @@ bonds::PairLoad DiscLoads::add_rigid(const bonds::LawParams& law, const Discs& d
                                      const SurfaceContact& surface, Vec2 v_body, double& es_N, double dt_s) {
     const ContactOutcome c =
         evaluate_rigid_contact(law, d.velocity(k), d.w_rad_per_s[k], d.r_m[k], surface, v_body, es_N, dt_s);
-    add(k, c, c.load.force_on_i_N, c.load.torque_i_Nm, d.r_m[k]);
+    add_rigid_outcome(sums_[k], implicit_, c, d.r_m[k]);
     return c.load;
 }
 

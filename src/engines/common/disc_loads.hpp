@@ -57,6 +57,12 @@ struct ContactOutcome {
     bool touching = false;  // overlap > 0
 };
 
+// A rigid contact's outcome (a wall or a tool as body j) into disc i's sum, lever +r_m.
+inline void add_rigid_outcome(LoadSum& s, bool implicit, const ContactOutcome& c, double r_m) {
+    add_contact_load(s, implicit, c.frame.n, c.force.cn_Ns_per_m, c.force.cs_Ns_per_m, c.load.force_on_i_N,
+                     c.load.torque_i_Nm, r_m);
+}
+
 // A disc pair's load on both discs: what add_contact_load adds to each (disc j
 // with the opposite force and the lever -r_j), with the dashpot products formed
 // once for the two. Every sum gets the same terms in the same order, so the
@@ -95,16 +101,6 @@ inline bool pair_acts(bool intact, double dist_sq_m2, double sum_radii_m) {
     return intact | (dist_sq_m2 < sum_radii_m * sum_radii_m);
 }
 
-// The law on a disc pair's kinematics, and its load on disc i.
-inline void disc_pair_outcome(const bonds::LawParams& law, const bonds::PairKinematics& kin,
-                              const bonds::ContactFrame& frame, double ri_m, double rj_m, bool& intact, double& es_N,
-                              double dt_s, ContactOutcome& out) {
-    out.frame = frame;
-    out.force = bonds::pair_force(law, kin, dt_s, es_N, intact);
-    out.load = bonds::pair_load(frame, out.force, ri_m, rj_m);
-    out.touching = kin.delta_m > 0.0;
-}
-
 // Disc i against disc j, bonded (intact) or not; `intact` turns false and
 // force.failed names the mode on the step the bond breaks. Empty when the
 // pair is apart and unbonded (its history is then cleared).
@@ -119,7 +115,10 @@ inline bool evaluate_disc_pair(const bonds::LawParams& law, const Discs& d, std:
     const bonds::DiscPairKinematics k =
         bonds::disc_disc_kinematics(d.position(i), d.position(j), d.velocity(i), d.velocity(j), d.w_rad_per_s[i],
                                     d.w_rad_per_s[j], d.r_m[i], d.r_m[j], std::sqrt(dist_sq));
-    disc_pair_outcome(law, k.kin, k.frame, d.r_m[i], d.r_m[j], intact, es_N, dt_s, out);
+    out.frame = k.frame;
+    out.force = bonds::pair_force(law, k.kin, dt_s, es_N, intact);
+    out.load = bonds::pair_load(k.frame, out.force, d.r_m[i], d.r_m[j]);
+    out.touching = k.kin.delta_m > 0.0;
     return true;
 }
 
@@ -174,8 +173,6 @@ public:
     bonds::VelocityIncrement increment(const Discs& discs, std::size_t k, double dt_s) const;
 
 private:
-    void add(std::size_t k, const ContactOutcome& c, Vec2 force_N, double torque_Nm, double lever_m);
-
     bool implicit_;
     std::vector<LoadSum> sums_;
 };

@@ -57,13 +57,14 @@ void NeighbourList::rebuild(const Discs& d) {
         second_disc_.clear();
         first_pair_.assign(1, 0);
         max_span_ = 0;
+        r_max_m_ = 0.0;
         return;
     }
 
-    const double r_max = *std::max_element(d.r_m.begin(), d.r_m.end());
+    r_max_m_ = *std::max_element(d.r_m.begin(), d.r_m.end());
     const auto [x_lo, x_hi] = std::minmax_element(d.x_m.begin(), d.x_m.end());
     const auto [y_lo, y_hi] = std::minmax_element(d.y_m.begin(), d.y_m.end());
-    Grid grid{*x_lo, *y_lo, 2.0 * r_max + skin_m_, 1, 1};
+    Grid grid{*x_lo, *y_lo, 2.0 * r_max_m_ + skin_m_, 1, 1};
     grid.nx = std::max(1, static_cast<int>((*x_hi - *x_lo) / grid.cell) + 1);
     grid.ny = std::max(1, static_cast<int>((*y_hi - *y_lo) / grid.cell) + 1);
 

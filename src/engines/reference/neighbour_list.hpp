@@ -44,6 +44,8 @@ public:
     const std::int32_t* second_discs() const { return second_disc_.data(); }
     // The largest j - i of a listed pair.
     std::size_t max_span() const { return max_span_; }
+    // The largest disc radius at the last build, m.
+    double largest_radius_m() const { return r_max_m_; }
     double skin_m() const { return skin_m_; }
     std::int64_t builds() const { return builds_; }
 
@@ -72,6 +74,7 @@ private:
     std::vector<std::size_t> first_pair_, part_offsets_;
     std::vector<std::int32_t> first_disc_, second_disc_;
     std::size_t max_span_ = 0;
+    double r_max_m_ = 0.0;
     std::int64_t builds_ = 0;
 };
 

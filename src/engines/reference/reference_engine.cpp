@@ -101,7 +101,6 @@ void ReferenceEngine::update_neighbours(bool force) {
     if (rebuilt) {
         results_.resize(list_.pairs().size());
         find_intact_pairs();
-        r_max_m_ = d.size() ? *std::max_element(d.r_m.begin(), d.r_m.end()) : 0.0;
         rigid_.rebuild(scenario_.bin, d, world_.tools, wall_es_, tool_es_);
     } else if (rigid_.tools_moved_too_far(world_.tools)) {
         rigid_.rebuild_tools(d, world_.tools, tool_es_);
@@ -341,8 +340,7 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
             }
             const ContactOutcome c =
                 evaluate_rigid_contact(wall_, d.velocity(k), d.w_rad_per_s[k], r, walls[w], Vec2{}, es, dt_s_);
-            add_contact_load(sum, implicit_damping_, c.frame.n, c.force.cn_Ns_per_m, c.force.cs_Ns_per_m,
-                             c.load.force_on_i_N, c.load.torque_i_Nm, r);
+            add_rigid_outcome(sum, implicit_damping_, c, r);
         }
     }
     for (std::size_t t = 0; t < world_.tools.size(); ++t) {
@@ -353,15 +351,14 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
         const Tool& tool = world_.tools[t];
         const Vec2 c = d.position(k);
         const std::optional<SurfaceContact> s =
-            tool_boxes_[t].near(c, r_max_m_) ? tool_surface(tool, c, r) : std::nullopt;
+            tool_boxes_[t].near(c, list_.largest_radius_m()) ? tool_surface(tool, c, r) : std::nullopt;
         if (!s) {
             tool_es_[t][k] = 0.0;
             continue;
         }
         const ContactOutcome o = evaluate_rigid_contact(tool_law_[t], d.velocity(k), d.w_rad_per_s[k], r, *s,
                                                         tool.velocity_m_per_s, tool_es_[t][k], dt_s_);
-        add_contact_load(sum, implicit_damping_, o.frame.n, o.force.cn_Ns_per_m, o.force.cs_Ns_per_m,
-                         o.load.force_on_i_N, o.load.torque_i_Nm, r);
+        add_rigid_outcome(sum, implicit_damping_, o, r);
         share = {tool_reaction(c, r, *s, o.load, tool.offset_m), 1};
     }
 }

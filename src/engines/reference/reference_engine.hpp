@@ -107,7 +107,6 @@ private:
     double worst_move_sq_m2_ = -1.0;
     RigidNeighbours rigid_;
     PairResults results_;          // only pairs whose discs belong to two threads
-    double r_max_m_ = 0.0;         // largest radius, found when the pair list is rebuilt
     std::vector<Box> tool_boxes_;  // each tool's bounding box this step
     double normal_dashpot_Ns_per_m_[3] = {}, tangential_dashpot_Ns_per_m_[2] = {};
     std::vector<std::vector<ToolShare>> tool_shares_;
