@@ -55,8 +55,9 @@ private:
     std::vector<std::size_t> group_entry_;
     std::vector<std::int32_t> other_, role_, pair_, intact_;
     std::vector<double> other_r_m_, es_N_;
-    std::vector<std::size_t> first_incident_;
-    std::vector<std::int32_t> incident_, fill_;
+    // A rebuild's scratch: each disc's pairs with lower discs.
+    std::vector<std::size_t> first_lower_, fill_;
+    std::vector<std::int32_t> lower_;
 };
 
 }  // namespace soilbin::reference
