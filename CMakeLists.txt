@@ -51,8 +51,7 @@ add_library(soilbin_core STATIC
   src/packing/rows_packing.cpp
   src/state/world.cpp
   src/engines/reference/neighbour_list.cpp
-  src/engines/reference/disc_neighbours.cpp
-  src/engines/reference/group_pairs.cpp
+  src/engines/reference/pair_block.cpp
   src/engines/reference/thread_split.cpp
   src/engines/reference/rigid_neighbours.cpp
   src/geometry/rigid_surfaces.cpp
@@ -104,7 +103,7 @@ set_source_files_properties(src/packing/file_packing.cpp src/pictures/results_fi
 # The kernels: sqrt need not set errno (it never sees a negative), so that
 # loops over pairs can run several at once; the results are the same bits.
 set(SOILBIN_KERNEL_SOURCES src/engines/reference/reference_engine.cpp src/engines/reference/neighbour_list.cpp
-    src/engines/reference/disc_neighbours.cpp src/engines/reference/group_pairs.cpp
+    src/engines/reference/pair_block.cpp
     src/engines/reference/rigid_neighbours.cpp src/engines/common/disc_loads.cpp)
 set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno)
 if(SOILBIN_NATIVE)
@@ -151,8 +150,6 @@ if(SOILBIN_TESTS)
     tests/geometry/convex_polygon_test.cpp
     tests/motion/motion_test.cpp
     tests/packing/packing_test.cpp
-    tests/engines/reference/disc_neighbours_test.cpp
-    tests/engines/reference/group_pairs_test.cpp
     tests/engines/reference/neighbour_list_test.cpp
     tests/engines/micro_cases_test.cpp
     tests/engines/reference/rest_stability_test.cpp

@@ -5,19 +5,22 @@
 
 #include <omp.h>
 
-#include "engines/reference/resize_with_room.hpp"
-
 namespace soilbin::reference {
 
 bool NeighbourList::update(const Discs& discs, bool force) {
-    if (!due(discs, force)) return false;
-    rebuild(discs);
-    return true;
+    if (force || discs.size() != x_at_build_.size() || moved_too_far(discs)) {
+        rebuild(discs);
+        return true;
+    }
+    return false;
 }
 
-bool NeighbourList::due(const Discs& discs, bool force, double worst_move_sq_m2) const {
-    if (force || discs.size() != x_at_build_.size()) return true;
-    return worst_move_sq_m2 < 0.0 ? moved_too_far(discs) : worst_move_sq_m2 > rebuild_move_sq_m2();
+bool NeighbourList::update(const Discs& discs, bool force, double worst_move_sq_m2) {
+    if (force || discs.size() != x_at_build_.size() || worst_move_sq_m2 > rebuild_move_sq_m2()) {
+        rebuild(discs);
+        return true;
+    }
+    return false;
 }
 
 bool NeighbourList::moved_too_far(const Discs& d) const {
@@ -97,10 +100,10 @@ void NeighbourList::rebuild(const Discs& d) {
             offsets.assign(threads + 1, 0);
             for (std::size_t t = 0; t < threads; ++t) offsets[t + 1] = offsets[t] + found_[t].pairs.size();
             const std::size_t total = offsets[threads];
-            resize_with_room(scratch_, total);
-            resize_with_room(scratch_es_N_, total);
-            resize_with_room(first_disc_, total);
-            resize_with_room(second_disc_, total);
+            scratch_.resize(total);
+            scratch_es_N_.resize(total);
+            first_disc_.resize(total);
+            second_disc_.resize(total);
             first_pair_.resize(n + 1);
             first_pair_[n] = total;
         }

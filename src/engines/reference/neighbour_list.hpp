@@ -24,10 +24,9 @@ public:
     void reset() { pairs_.clear(); es_N_.clear(); x_at_build_.clear(); first_pair_.clear(); }
     // Rebuilds if needed (or always when forced); returns true if it rebuilt.
     bool update(const Discs& discs, bool force = false);
-    // Whether a rebuild is needed (or forced). A caller that has tracked the
-    // largest squared move of any disc since the last build (x - x_at_build,
-    // y - y_at_build) passes it; a negative one makes the list scan the discs.
-    bool due(const Discs& discs, bool force, double worst_move_sq_m2 = -1.0) const;
+    // The same, for a caller that has tracked the largest squared move of any
+    // disc since the last build (x - x_at_build, y - y_at_build) itself.
+    bool update(const Discs& discs, bool force, double worst_move_sq_m2);
     // Where the discs were at the last build, m.
     const double* x_at_build() const { return x_at_build_.data(); }
     const double* y_at_build() const { return y_at_build_.data(); }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include <omp.h>
 
@@ -12,6 +13,20 @@
 namespace soilbin::reference {
 
 namespace {
+// One turn of waiting on another thread's flag; now and then it gives the
+// core away, in case that thread is waiting for one (more threads than cores).
+inline void wait_a_turn(std::uint64_t& turns) {
+    if (++turns % 1024 == 0) {
+        std::this_thread::yield();
+        return;
+    }
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
+// Discs that move together: their update runs several at a time.
+constexpr std::size_t kMoveBlock = 64;
 
 // Verlet skin: half the smallest diameter. The results do not depend on it (a
 // test). On the paper bed this lists 3% more pairs than half this skin and
@@ -51,6 +66,9 @@ void ReferenceEngine::set_uniform_friction_deg(double friction_deg) {
 
 void ReferenceEngine::restore_friction() {
     soil_ = soil_law(scenario_);
+    normal_dashpot_Ns_per_m_[1] = soil_.eta_n_Ns_per_m;
+    normal_dashpot_Ns_per_m_[2] = soil_.eta_t_Ns_per_m;
+    tangential_dashpot_Ns_per_m_[1] = soil_.eta_s_Ns_per_m;
     wall_ = rigid_law(scenario_, scenario_.bin.wall_friction_deg);
     tool_law_ = tool_laws(scenario_, world_.tools);
 }
@@ -65,25 +83,24 @@ void ReferenceEngine::link_bonds_to_pairs() {
         while (p < pairs.size() && (pairs[p].i < i || (pairs[p].i == i && pairs[p].j < j))) ++p;
         if (p < pairs.size() && pairs[p].i == i && pairs[p].j == j) pairs[p].bond = static_cast<std::int32_t>(b);
     }
-    index_pairs();
+    find_intact_pairs();
 }
 
-void ReferenceEngine::index_pairs() {
+void ReferenceEngine::find_intact_pairs() {
     const auto& pairs = list_.pairs();
     pair_intact_.resize(pairs.size());
     const auto n = static_cast<std::ptrdiff_t>(pairs.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t p = 0; p < n; ++p)
         pair_intact_[p] = pairs[p].bond >= 0 && world_.bonds.intact(pairs[p].bond);
-    neighbours_.build(list_, pair_intact_, world_.discs);
 }
 
 void ReferenceEngine::update_neighbours(bool force) {
     const Discs& d = world_.discs;
-    if (list_.due(d, force, worst_move_sq_m2_)) {
-        neighbours_.write_back_springs(list_);  // the list carries them over to its new pairs
-        list_.update(d, true);
-        index_pairs();
+    const bool rebuilt = worst_move_sq_m2_ < 0.0 ? list_.update(d, force) : list_.update(d, force, worst_move_sq_m2_);
+    if (rebuilt) {
+        results_.resize(list_.pairs().size());
+        find_intact_pairs();
         rigid_.rebuild(scenario_.bin, d, world_.tools, wall_es_, tool_es_);
     } else if (rigid_.tools_moved_too_far(world_.tools)) {
         rigid_.rebuild_tools(d, world_.tools, tool_es_);
@@ -95,46 +112,38 @@ void ReferenceEngine::update_neighbours(bool force) {
 void ReferenceEngine::step() {
     update_neighbours();
     clear_tool_loads(world_);
-    Discs& d = world_.discs;
+    const Discs& d = world_.discs;
     tool_boxes_.resize(world_.tools.size());
     for (std::size_t t = 0; t < world_.tools.size(); ++t) tool_boxes_[t] = tool_box(world_.tools[t]);
     const auto threads = static_cast<std::size_t>(omp_get_max_threads());
     tallies_.resize(threads);
-    for (ThreadTally& tally : tallies_) {  // a smaller team leaves some unswept
-        tally.failures.clear();
-        tally.touching_pairs = 0;
-        tally.worst_move_sq_m2 = 0.0;
-    }
+    for (ThreadTally& tally : tallies_) tally.worst_move_sq_m2 = 0.0;  // a smaller team leaves some unswept
+    pair_blocks_.resize(threads);
+    open_sums_.resize(threads);
     if (split_.threads() != threads || split_.first(threads) != d.size()) split_.reset(threads, d.size());
-    for (auto* v : {&next_x_m_, &next_y_m_, &next_vx_m_per_s_, &next_vy_m_per_s_, &next_w_rad_per_s_})
-        v->resize(d.size());
 
-    const std::size_t groups = neighbours_.groups();
+    if (ready_threads_ != threads) {
+        ready_ = std::make_unique<ReadyFlag[]>(threads);
+        ready_threads_ = threads;
+    }
+    ++step_serial_;
+
     const double started_s = omp_get_wtime();
 #pragma omp parallel
     {
         const auto team = static_cast<std::size_t>(omp_get_num_threads());
         const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-        // Thread t's groups: those starting in its range of discs (a smaller
-        // team than asked for splits the discs evenly).
-        const auto first_group = [&](std::size_t t) {
-            if (t == team) return groups;
-            const std::size_t first = team == threads ? split_.first(t) : d.size() * t / team;
-            return (first + kLanes - 1) / kLanes;
+        // A smaller team than asked for splits the discs evenly.
+        const auto first_of = [&](std::size_t t) {
+            return team == threads ? split_.first(t) : d.size() * t / team;
         };
-        ThreadTally& tally = tallies_[thread];
-        for (std::size_t g = first_group(thread); g < first_group(thread + 1); ++g) sweep_group(g, tally);
-        tally.finished_s = omp_get_wtime();
+        sweep(thread, team, first_of, tallies_[thread]);
     }
-    // The ranges move towards equal finishing times.
+    // The ranges move towards equal finishing times (a thread's evaluation of
+    // the pairs reaching into its range counts).
     busy_s_.resize(threads);
     for (std::size_t t = 0; t < threads; ++t) busy_s_[t] = tallies_[t].finished_s - started_s;
     split_.rebalance(busy_s_);
-    std::swap(d.x_m, next_x_m_);
-    std::swap(d.y_m, next_y_m_);
-    std::swap(d.vx_m_per_s, next_vx_m_per_s_);
-    std::swap(d.vy_m_per_s, next_vy_m_per_s_);
-    std::swap(d.w_rad_per_s, next_w_rad_per_s_);
     worst_move_sq_m2_ = 0.0;
     for (std::size_t t = 0; t < threads; ++t) worst_move_sq_m2_ = std::max(worst_move_sq_m2_, tallies_[t].worst_move_sq_m2);
     record_failures();
@@ -142,88 +151,165 @@ void ReferenceEngine::step() {
     advance_tools_and_clock(world_, dt_s_, tools_frozen_);
 }
 
-namespace {
-LoadSum lane_sum(const LaneSums& s, std::size_t l) {
-    return {s.fx[l], s.fy[l], s.torque[l], {s.xx[l], s.xy[l], s.yy[l], s.xw[l], s.yw[l], s.ww[l]}};
-}
-void set_lane_sum(LaneSums& to, std::size_t l, const LoadSum& s) {
-    to.fx[l] = s.fx_N, to.fy[l] = s.fy_N, to.torque[l] = s.torque_Nm;
-    to.xx[l] = s.damping.xx, to.xy[l] = s.damping.xy, to.yy[l] = s.damping.yy;
-    to.xw[l] = s.damping.xw, to.yw[l] = s.damping.yw, to.ww[l] = s.damping.ww;
-}
-}  // namespace
-
-// Group g: its discs' sums open with the body load, take the pairs, then the
-// walls and tools, in the order of a plain serial loop; then the discs move.
-void ReferenceEngine::sweep_group(std::size_t g, ThreadTally& tally) {
+// One thread's share of a step: the discs [first, end) of range `thread`.
+// Every pair is evaluated while both its discs are still where the step
+// began, and adds its load to both; a disc moves once all its pairs are in. A
+// pair belongs to its first disc i, except one reaching into this range from
+// an earlier one (i before `first`): the thread of j evaluates and keeps it,
+// first thing, and then flags that it has (ready_). The thread of i waits for
+// that flag before it adds the kept pairs to its last discs and moves them;
+// a thread never waits for an earlier one, so no barrier is needed. Then block
+// by block: the block's pairs are evaluated, then added, disc k by disc k in
+// ascending order, to k and to j; once a block has passed, its discs' pairs
+// are all in (those with lower discs came earlier), so they get their walls
+// and tools and move. Every disc's sum runs body, pairs in ascending order of
+// the other disc, walls, tools: the order of a plain serial loop.
+// Called inside the parallel region.
+template <class FirstOf>
+void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf& first_of, ThreadTally& tally) {
+    const std::size_t first = first_of(thread), end = first_of(thread + 1);
+    tally.failures.clear();
+    tally.touching_pairs = 0;
     const Discs& d = world_.discs;
-    const std::size_t k0 = g * kLanes, count = std::min(kLanes, d.size() - k0);
-    LaneSums sums;
-    LaneDiscs own;
-    for (std::size_t l = 0; l < kLanes; ++l) {
-        const std::size_t k = k0 + std::min(l, count - 1);  // a lane past the last disc repeats it (its entries are padding)
-        own.x[l] = d.x_m[k], own.y[l] = d.y_m[k], own.vx[l] = d.vx_m_per_s[k], own.vy[l] = d.vy_m_per_s[k];
-        own.w[l] = d.w_rad_per_s[k], own.r[l] = d.r_m[k];
-        LoadSum sum;
-        add_body_load(sum, d.m_kg[k], d.inertia_kgm2[k], d.velocity(k), d.w_rad_per_s[k], gravity_m_per_s2_,
-                      global_damping_per_s_);
-        set_lane_sum(sums, l, sum);
+    const std::size_t span = list_.max_span();
+
+    // A disc's sum opens with its body load, before the first pair reaching it.
+    OpenSums& sums = open_sums_[thread];
+    sums.reserve(kMoveBlock + span + 1);
+    std::size_t opened = first;
+    const auto open_up_to = [&](std::size_t k_end) {
+        for (; opened < std::min(end, k_end); ++opened) {
+            LoadSum& sum = sums[opened];
+            sum = LoadSum{};
+            add_body_load(sum, d.m_kg[opened], d.inertia_kgm2[opened], d.velocity(opened), d.w_rad_per_s[opened],
+                          gravity_m_per_s2_, global_damping_per_s_);
+        }
+    };
+    open_up_to(first + kMoveBlock + span);
+    // Pairs from lower discs come first in a disc's sum; those from discs
+    // before `first` are evaluated here and added in the list's order, which
+    // is each disc's ascending order of the other disc.
+    const std::int32_t* second = list_.second_discs();
+    for (std::size_t p = list_.first_pair(first > span ? first - span : 0); p < list_.first_pair(first); ++p) {
+        const auto j = static_cast<std::size_t>(second[p]);
+        if (j < first || j >= end) continue;
+        keep_pair(p, tally);
+        add_kept_pair(sums[j], static_cast<std::int32_t>(p << 1 | 1), d.r_m[j]);
     }
-    tally.group_failures.clear();
-    tally.touching_pairs +=
-        add_group_pairs(soil_, dt_s_, implicit_damping_, d, neighbours_, g, own, sums, tally.group_failures);
-    for (const EntryFailure& f : tally.group_failures) {
-        const auto p = static_cast<std::size_t>(neighbours_.pair()[f.entry]);
-        tally.failures.push_back({p, list_.pairs()[p].bond, static_cast<bonds::FailureMode>(f.mode)});
-    }
+    ready_[thread].step.store(step_serial_, std::memory_order_release);
+    // The later threads that evaluate pairs of this range's last discs.
+    const auto wait_for_kept_pairs = [&] {
+        std::uint64_t turns = 0;
+        for (std::size_t t = thread + 1; t < team && first_of(t) < end + span; ++t)
+            while (ready_[t].step.load(std::memory_order_acquire) != step_serial_) wait_a_turn(turns);
+    };
+    PairBlock& results = pair_blocks_[thread];
     const std::vector<std::int32_t>& near_rigid = rigid_.near_any();
-    for (auto it = std::lower_bound(near_rigid.begin(), near_rigid.end(), static_cast<std::int32_t>(k0));
-         it != near_rigid.end() && static_cast<std::size_t>(*it) < k0 + count; ++it) {
-        const std::size_t l = static_cast<std::size_t>(*it) - k0;
-        LoadSum sum = lane_sum(sums, l);
-        add_rigid_loads(static_cast<std::size_t>(*it), sum);
-        set_lane_sum(sums, l, sum);
+    auto next_near_rigid = std::lower_bound(near_rigid.begin(), near_rigid.end(), static_cast<std::int32_t>(first));
+    bool waited = false;
+    for (std::size_t block = first; block < end; block += kMoveBlock) {
+        const std::size_t block_end = std::min(end, block + kMoveBlock);
+        if (!waited && block_end + span > end) {  // from here on, discs may have pairs reaching past the end
+            wait_for_kept_pairs();
+            waited = true;
+        }
+        open_up_to(block_end + span);
+        const std::size_t block_pair = list_.first_pair(block);
+        evaluate_pair_block(soil_, dt_s_, d, pair_intact_.data(), list_, block_pair, list_.first_pair(block_end),
+                            end, results);
+        add_block_pairs(block, block_end, end, results, sums, tally);
+        // The block's discs have all their pairs in now.
+        for (; next_near_rigid != near_rigid.end() && static_cast<std::size_t>(*next_near_rigid) < block_end;
+             ++next_near_rigid)
+            add_rigid_loads(static_cast<std::size_t>(*next_near_rigid), sums[*next_near_rigid]);
+        tally.worst_move_sq_m2 = std::max(tally.worst_move_sq_m2, move_discs(block, block_end, sums));
     }
-    move_group(k0, count, sums, tally);
+    tally.finished_s = omp_get_wtime();
 }
 
-// Several discs at once, with no branch: each lane does the scalar operations
-// in the scalar order, so the bits are the same.
-void ReferenceEngine::move_group(std::size_t k0, std::size_t count, const LaneSums& sums, ThreadTally& tally) {
-    Discs& d = world_.discs;
-    // Held discs keep their velocity; the flag as a double keeps the loop in lanes of doubles.
-    alignas(64) double held[kLanes];
-    for (std::size_t l = 0; l < count; ++l) held[l] = d.prescribed[k0 + l] != 0 ? 1.0 : 0.0;
-    const double *m = d.m_kg.data() + k0, *inertia = d.inertia_kgm2.data() + k0;
-    const double *x = d.x_m.data() + k0, *y = d.y_m.data() + k0;
-    const double *vx = d.vx_m_per_s.data() + k0, *vy = d.vy_m_per_s.data() + k0, *w = d.w_rad_per_s.data() + k0;
-    double *x1 = next_x_m_.data() + k0, *y1 = next_y_m_.data() + k0;
-    double *vx1 = next_vx_m_per_s_.data() + k0, *vy1 = next_vy_m_per_s_.data() + k0;
-    double* w1 = next_w_rad_per_s_.data() + k0;
-    double *angle = d.angle_rad.data() + k0, *fx = d.fx_N.data() + k0, *fy = d.fy_N.data() + k0;
-    double* torque = d.torque_Nm.data() + k0;
-    const double *x0 = list_.x_at_build() + k0, *y0 = list_.y_at_build() + k0;
-    const double dt = dt_s_;
-    double worst_sq = tally.worst_move_sq_m2;
-#pragma omp simd reduction(max : worst_sq)
-    for (std::size_t l = 0; l < count; ++l) {
-        const bonds::DampingMatrix damping{sums.xx[l], sums.xy[l], sums.yy[l], sums.xw[l], sums.yw[l], sums.ww[l]};
-        const bonds::VelocityIncrement du =
-            bonds::implicit_increment(m[l], inertia[l], damping, sums.fx[l], sums.fy[l], sums.torque[l], dt);
-        const bool keeps = held[l] != 0.0;
-        vx1[l] = keeps ? vx[l] : vx[l] + du.dvx_m_per_s;
-        vy1[l] = keeps ? vy[l] : vy[l] + du.dvy_m_per_s;
-        w1[l] = keeps ? w[l] : w[l] + du.dw_rad_per_s;
-        x1[l] = x[l] + dt * vx1[l];
-        y1[l] = y[l] + dt * vy1[l];
-        angle[l] += dt * w1[l];  // read by no pair: updated in place
-        fx[l] = sums.fx[l];
-        fy[l] = sums.fy[l];
-        torque[l] = sums.torque[l];
-        const double mx = x1[l] - x0[l], my = y1[l] - y0[l];
-        worst_sq = std::max(worst_sq, mx * mx + my * my);
+// The pairs (k, j) of the block's discs k in [block, block_end), through the
+// law already (`results`), added to k's sum and j's. Everything the loop reads
+// is held in locals, and the rare failures are listed after it, so that no
+// call inside makes the compiler read it all again for every pair.
+void ReferenceEngine::add_block_pairs(std::size_t block, std::size_t block_end, std::size_t end,
+                                      const PairBlock& results, OpenSums& sums, ThreadTally& tally) {
+    const std::size_t block_pair = list_.first_pair(block);
+    const std::size_t* first_pair = list_.first_pairs();
+    const std::int32_t* second = list_.second_discs();
+    const double* r = world_.discs.r_m.data();
+    const std::int32_t* acts = results.acts.data();
+    const double *nx = results.nx.data(), *ny = results.ny.data(), *delta = results.delta_m.data();
+    const double *fn = results.fn_N.data(), *fs = results.fs_N.data();
+    const double *cn = results.cn_Ns_per_m.data(), *cs = results.cs_Ns_per_m.data();
+    const bool implicit = implicit_damping_;
+    std::size_t touching = 0;
+    for (std::size_t k = block; k < block_end; ++k) {
+        LoadSum sum = sums[k];  // k's own pairs come next; held here, as no other disc is k
+        const double rk = r[k];
+        for (std::size_t p = first_pair[k]; p < first_pair[k + 1]; ++p) {
+            const auto j = static_cast<std::size_t>(second[p]);
+            if (j >= end) {
+                add_kept_pair(sum, static_cast<std::int32_t>(p << 1), rk);
+                continue;
+            }
+            const std::size_t q = p - block_pair;
+            if (!acts[q]) continue;
+            touching += delta[q] > 0.0;
+            ContactOutcome c;
+            const Vec2 n{nx[q], ny[q]};
+            c.frame = {n, perp(n)};
+            c.force.fn_N = fn[q];
+            c.force.fs_N = fs[q];
+            c.force.cn_Ns_per_m = cn[q];
+            c.force.cs_Ns_per_m = cs[q];
+            c.load = bonds::pair_load(c.frame, c.force, rk, r[j]);
+            add_pair_load(sum, sums[j], implicit, c, rk, r[j]);
+        }
+        sums[k] = sum;
     }
-    tally.worst_move_sq_m2 = worst_sq;
+    tally.touching_pairs += touching;
+    const std::int32_t* failed = results.failed.data();
+    for (std::size_t p = block_pair; p < first_pair[block_end]; ++p)
+        if (failed[p - block_pair] && static_cast<std::size_t>(second[p]) < end)
+            tally.failures.push_back(
+                {p, list_.pairs()[p].bond, static_cast<bonds::FailureMode>(failed[p - block_pair])});
+}
+
+// The law for pair p, kept in results_ until its discs' threads add it.
+void ReferenceEngine::keep_pair(std::size_t p, ThreadTally& tally) {
+    const PairEntry& pair = list_.pairs()[p];
+    bool intact = pair_intact_[p] != 0;
+    ContactOutcome c;
+    if (!evaluate_disc_pair(soil_, world_.discs, pair.i, pair.j, intact, list_.springs_N()[p], dt_s_, c)) {
+        results_.dashpots[p] = PairResults::kApart;
+        return;
+    }
+    if (c.force.failed != bonds::FailureMode::none) tally.failures.push_back({p, pair.bond, c.force.failed});
+    if (c.touching) ++tally.touching_pairs;
+    results_.fn_N[p] = c.force.fn_N;
+    results_.fs_N[p] = c.force.fs_N;
+    results_.nx[p] = c.frame.n.x;
+    results_.ny[p] = c.frame.n.y;
+    const double cn = c.force.cn_Ns_per_m;
+    results_.dashpots[p] = static_cast<std::uint8_t>((cn == 0.0 ? 0 : cn == soil_.eta_n_Ns_per_m ? 1 : 2) |
+                                                     (c.force.cs_Ns_per_m == 0.0 ? 0 : 4));
+}
+
+// A kept pair's share for one of its discs (radius r_m): e >> 1 names the
+// pair, and e & 1 says whether the disc is its second disc j.
+[[gnu::always_inline]] inline void ReferenceEngine::add_kept_pair(LoadSum& sum, std::int32_t e, double r_m) const {
+    const auto p = static_cast<std::size_t>(e >> 1);
+    if (results_.dashpots[p] == PairResults::kApart) return;
+    // Disc j of a pair gets the opposite force and the lever -r (contact_law.hpp).
+    const double side = (e & 1) ? -1.0 : 1.0;
+    bonds::PairForce f;
+    f.fn_N = results_.fn_N[p];
+    f.fs_N = results_.fs_N[p];
+    const Vec2 n{results_.nx[p], results_.ny[p]};
+    const bonds::PairLoad load = bonds::pair_load({n, perp(n)}, f, r_m, r_m);
+    const std::uint8_t code = results_.dashpots[p];
+    add_contact_load(sum, implicit_damping_, n, normal_dashpot_Ns_per_m_[code & 3],
+                     tangential_dashpot_Ns_per_m_[code >> 2], side * load.force_on_i_N, load.torque_i_Nm, side * r_m);
 }
 
 // Failures are recorded once the step is over, so that no thread reads a
@@ -277,6 +363,54 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
     }
 }
 
+// The semi-implicit update of discs [first, end) (at most kMoveBlock) from
+// their complete loads, several discs at a time: the sums are first laid out
+// as arrays, and the update has no branch. Each lane does the scalar
+// operations in the scalar order, so the bits are the same. Returns the
+// largest squared move of these discs since the pair list's build.
+double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const OpenSums& sums) {
+    const std::size_t n = end - first;
+    alignas(64) double fx[kMoveBlock], fy[kMoveBlock], torque[kMoveBlock];
+    alignas(64) double xx[kMoveBlock], xy[kMoveBlock], yy[kMoveBlock], xw[kMoveBlock], yw[kMoveBlock],
+        ww[kMoveBlock];
+    for (std::size_t b = 0; b < n; ++b) {
+        const LoadSum& sum = sums[first + b];
+        fx[b] = sum.fx_N;
+        fy[b] = sum.fy_N;
+        torque[b] = sum.torque_Nm;
+        xx[b] = sum.damping.xx, xy[b] = sum.damping.xy, yy[b] = sum.damping.yy;
+        xw[b] = sum.damping.xw, yw[b] = sum.damping.yw, ww[b] = sum.damping.ww;
+    }
+    Discs& d = world_.discs;
+    const double* m = d.m_kg.data() + first;
+    const double* inertia = d.inertia_kgm2.data() + first;
+    const std::uint8_t* prescribed = d.prescribed.data() + first;
+    double *vx = d.vx_m_per_s.data() + first, *vy = d.vy_m_per_s.data() + first, *w = d.w_rad_per_s.data() + first;
+    double *x = d.x_m.data() + first, *y = d.y_m.data() + first, *angle = d.angle_rad.data() + first;
+    std::copy_n(fx, n, d.fx_N.data() + first);
+    std::copy_n(fy, n, d.fy_N.data() + first);
+    std::copy_n(torque, n, d.torque_Nm.data() + first);
+    const double *x0 = list_.x_at_build() + first, *y0 = list_.y_at_build() + first;
+    const double dt = dt_s_;
+    double worst_sq = 0.0;
+#pragma omp simd reduction(max : worst_sq)
+    for (std::size_t b = 0; b < n; ++b) {
+        const bonds::DampingMatrix damping{xx[b], xy[b], yy[b], xw[b], yw[b], ww[b]};
+        const bonds::VelocityIncrement du =
+            bonds::implicit_increment(m[b], inertia[b], damping, fx[b], fy[b], torque[b], dt);
+        const bool held = prescribed[b] != 0;  // keeps its velocity
+        vx[b] = held ? vx[b] : vx[b] + du.dvx_m_per_s;
+        vy[b] = held ? vy[b] : vy[b] + du.dvy_m_per_s;
+        w[b] = held ? w[b] : w[b] + du.dw_rad_per_s;
+        x[b] += dt * vx[b];
+        y[b] += dt * vy[b];
+        angle[b] += dt * w[b];
+        const double mx = x[b] - x0[b], my = y[b] - y0[b];
+        worst_sq = std::max(worst_sq, mx * mx + my * my);
+    }
+    return worst_sq;
+}
+
 // The tools' loads, summed over their discs in ascending order, whatever the threads.
 void ReferenceEngine::sum_tool_loads() {
     std::size_t contacts = 0;
@@ -306,7 +440,7 @@ std::size_t ReferenceEngine::install_bonds(double min_overlap_m) {
             ++installed;
         }
     }
-    index_pairs();
+    find_intact_pairs();
     return installed;
 }
 

@@ -4,24 +4,23 @@
 // (v += dt F / m, then x += dt v) with each disc's own dashpot terms implicit
 // (bonds/implicit_damping.hpp).
 //
-// Each thread sweeps a range of discs in groups of sixteen: the group's discs
-// take their pairs through the law side by side, each summing its own pairs
-// only (group_pairs.hpp; every pair is evaluated from both its discs, which
-// get the same numbers), then add their walls and tools and move. The step
-// reads the state it began with and writes the next one beside it, swapped in
-// when every thread is done, so no thread waits for another during the step.
-// Every disc's sum runs in the order of a plain serial loop (body, pairs by
-// the other disc's index, walls, tools), and no two threads write the same
-// number, so a run gives the same bits on any number of threads
-// (docs/performance.md).
+// Each thread sweeps a range of discs in blocks of 64: the block's pairs go
+// through the law several at a time (pair_block.hpp), then each pair adds its
+// load to both its discs, and the block's discs, whose sums are then complete,
+// add their walls and tools and move. Every disc's sum runs in the order of a
+// plain serial loop (body, pairs by the other disc's index, walls, tools), and
+// no two threads write the same number, so a run gives the same bits on any
+// number of threads (docs/performance.md).
+#include <atomic>
+#include <memory>
 #include <vector>
 
 #include "bonds/contact_law.hpp"
 #include "engines/common/disc_loads.hpp"
 #include "engines/engine.hpp"
-#include "engines/reference/disc_neighbours.hpp"
-#include "engines/reference/group_pairs.hpp"
 #include "engines/reference/neighbour_list.hpp"
+#include "engines/reference/open_sums.hpp"
+#include "engines/reference/pair_block.hpp"
 #include "engines/reference/rigid_neighbours.hpp"
 #include "engines/reference/thread_split.hpp"
 
@@ -56,6 +55,19 @@ public:
     World take_world() { return std::move(world_); }
 
 private:
+    // What the law gave a pair whose discs belong to two threads, kept by the
+    // thread of its second disc until both discs add it. The dashpots that
+    // acted are coded: bits 0-1 the normal one (0 none, 1 eta_n, 2 eta_t), bit
+    // 2 the tangential one (eta_s); kApart marks a pair apart and unbonded,
+    // which adds nothing.
+    struct PairResults {
+        static constexpr std::uint8_t kApart = 0xff;
+        std::vector<double> fn_N, fs_N, nx, ny;  // scalar forces; contact normal, i towards j
+        std::vector<std::uint8_t> dashpots;
+        void resize(std::size_t n) {
+            fn_N.resize(n), fs_N.resize(n), nx.resize(n), ny.resize(n), dashpots.resize(n);
+        }
+    };
     // A disc's contact with a tool this step, summed into the tool's load in disc order.
     struct ToolShare {
         ToolReaction reaction;
@@ -66,17 +78,18 @@ private:
     // and the rigid lists with it; sizes the per-step buffers.
     void update_neighbours(bool force = false);
     struct ThreadTally;
-    // Group g's discs: body loads, pairs, walls and tools, then the move.
-    void sweep_group(std::size_t g, ThreadTally& tally);
+    template <class FirstOf>
+    void sweep(std::size_t thread, std::size_t team, const FirstOf& first_of, ThreadTally& tally);
+    void add_block_pairs(std::size_t block, std::size_t block_end, std::size_t end, const PairBlock& results,
+                         OpenSums& sums, ThreadTally& tally);
+    void keep_pair(std::size_t p, ThreadTally& tally);
+    void add_kept_pair(LoadSum& sum, std::int32_t pair_and_side, double r_m) const;
     void add_rigid_loads(std::size_t k, LoadSum& sum);
-    // The semi-implicit update of discs [k0, k0 + count) of a group from their
-    // complete sums, into the next state.
-    void move_group(std::size_t k0, std::size_t count, const LaneSums& sums, ThreadTally& tally);
+    double move_discs(std::size_t first, std::size_t end, const OpenSums& sums);
     void record_failures();
     void sum_tool_loads();
     void link_bonds_to_pairs();
-    // The listed pairs' intact flags, then the pairs seen from each disc.
-    void index_pairs();
+    void find_intact_pairs();
 
     const Scenario& scenario_;
     World world_;
@@ -93,8 +106,9 @@ private:
     // first step, when the list scans the discs itself.
     double worst_move_sq_m2_ = -1.0;
     RigidNeighbours rigid_;
-    DiscNeighbours neighbours_;
+    PairResults results_;          // only pairs whose discs belong to two threads
     std::vector<Box> tool_boxes_;  // each tool's bounding box this step
+    double normal_dashpot_Ns_per_m_[3] = {}, tangential_dashpot_Ns_per_m_[2] = {};
     std::vector<std::vector<ToolShare>> tool_shares_;
     // Per thread: the failures found this step (recorded once the pair loop
     // ends) and the touching pairs counted.
@@ -105,18 +119,24 @@ private:
             bonds::FailureMode mode;
         };
         std::vector<Failure> failures;
-        std::vector<EntryFailure> group_failures;  // one group's, found by add_group_pairs
         std::size_t touching_pairs = 0;
         double finished_s = 0.0;  // when the thread was done with the step (omp_get_wtime)
         double worst_move_sq_m2 = 0.0;  // the largest squared move of its discs since the list's build
     };
     std::vector<ThreadTally> tallies_;
+    // Per thread: the last step (step_serial_) for which it has evaluated the
+    // pairs reaching into its range from earlier threads' discs.
+    struct alignas(64) ReadyFlag {
+        std::atomic<std::uint64_t> step{0};
+    };
+    std::unique_ptr<ReadyFlag[]> ready_;
+    std::size_t ready_threads_ = 0;
+    std::uint64_t step_serial_ = 0;
     ThreadSplit split_;
     std::vector<double> busy_s_;
+    std::vector<PairBlock> pair_blocks_;  // one per thread
+    std::vector<OpenSums> open_sums_;     // one per thread
     std::vector<std::int32_t> pair_intact_;  // 1 while listed pair p's bond holds
-    // The state at the end of the step, written while the step reads the
-    // state at its start, and swapped into the discs once it is complete.
-    std::vector<double> next_x_m_, next_y_m_, next_vx_m_per_s_, next_vy_m_per_s_, next_w_rad_per_s_;
     // Tangential spring history of disc-wall and disc-tool contacts, [surface][disc].
     std::vector<std::vector<double>> wall_es_, tool_es_;
 };
