@@ -4,6 +4,7 @@
 // a fresh copy of it from t = 0 (the shanks start moving at once).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -76,12 +77,18 @@ void BM_reference_scaling(benchmark::State& state) {
     run_engine(state, series[state.range(0)], "reference", 200, 1);
 }
 
+// Besides the mean, median and spread: the fastest repetition (the smallest
+// time and ns per particle-step; for the rate counter it is the slowest). The
+// machine's slow minutes only ever add time, so the scaling series' cost
+// ratio is also given from each bin's fastest repetition.
+double smallest(const std::vector<double>& values) { return *std::min_element(values.begin(), values.end()); }
+
 }  // namespace
 
 BENCHMARK(BM_reference_paper)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_box2d_paper)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 // Arg: 0, 1, 2 for the 13k, 52k and 210k bins (scenarios/scaling/).
-BENCHMARK(BM_reference_scaling)->ArgName("bin")->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_reference_scaling)->ArgName("bin")->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0)->ComputeStatistics("min", smallest);
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);

@@ -1,12 +1,15 @@
 #pragma once
 // `make bench`'s console output, then a short table: one line per benchmark
 // with its median (over the repetitions) particle-steps per second and ns per
-// particle-step, the scaling series' cost per step relative to its first bin,
-// and the speed targets for the reference engine on the paper bed.
+// particle-step, the scaling series' cost per step relative to its first bin
+// (from the medians, and from each bin's fastest repetition where the
+// benchmark reports a "min" statistic), and the speed targets for the
+// reference engine on the paper bed.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,11 +21,16 @@ public:
         ConsoleReporter::ReportRuns(runs);
         for (const Run& run : runs) {
             // With repetitions, the medians; with one, the run itself.
+            const std::string name =
+                run.run_name.function_name + (run.run_name.args.empty() ? "" : "/" + run.run_name.args);
+            if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "min" && !run.error_occurred) {
+                fastest_ns_[name] = counter(run, "ns_per_particle_step");
+                continue;
+            }
             const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
             const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
             if (!(median || single) || run.error_occurred) continue;
-            rows_.push_back({run.run_name.function_name + (run.run_name.args.empty() ? "" : "/" + run.run_name.args),
-                             counter(run, "discs"), counter(run, "particle_steps_per_s"),
+            rows_.push_back({name, counter(run, "discs"), counter(run, "particle_steps_per_s"),
                              counter(run, "ns_per_particle_step")});
         }
     }
@@ -31,21 +39,22 @@ public:
         ConsoleReporter::Finalize();
         // The repetitions ran interleaved; the table goes by name (the scaling bins in order).
         std::sort(rows_.begin(), rows_.end(), [](const Row& a, const Row& b) { return a.name < b.name; });
-        std::printf("\n%-34s %9s %22s %17s %13s\n", "benchmark (medians)", "discs", "M particle-steps/s",
-                    "ns/particle-step", "step cost");
+        std::printf("\n%-34s %9s %22s %17s %16s %16s\n", "benchmark (medians)", "discs", "M particle-steps/s",
+                    "ns/particle-step", "step cost", "fastest runs");
         const Row* first_bin = nullptr;
         for (const Row& row : rows_) {
-            std::string cost;
+            std::string cost, fastest_cost;
             if (row.name.rfind("BM_reference_scaling", 0) == 0) {
                 if (!first_bin) first_bin = &row;
                 // Per step, relative to the first bin: (discs x ns per particle-step) / the same for bin 0.
-                char text[64];
-                std::snprintf(text, sizeof text, "%.2fx for %.2fx", row.discs * row.ns / (first_bin->discs * first_bin->ns),
-                              row.discs / first_bin->discs);
-                cost = text;
+                cost = ratio_text(row.discs * row.ns, first_bin->discs * first_bin->ns, row.discs / first_bin->discs);
+                const auto mine = fastest_ns_.find(row.name), first = fastest_ns_.find(first_bin->name);
+                if (mine != fastest_ns_.end() && first != fastest_ns_.end())
+                    fastest_cost = ratio_text(row.discs * mine->second, first_bin->discs * first->second,
+                                              row.discs / first_bin->discs);
             }
-            std::printf("%-34s %9.0f %22.2f %17.1f %13s\n", row.name.c_str(), row.discs, row.rate * 1e-6, row.ns,
-                        cost.c_str());
+            std::printf("%-34s %9.0f %22.2f %17.1f %16s %16s\n", row.name.c_str(), row.discs, row.rate * 1e-6, row.ns,
+                        cost.c_str(), fastest_cost.c_str());
         }
         for (const auto& [name, target] : {std::pair{"BM_reference_paper/threads:1", 25e6},
                                            std::pair{"BM_reference_paper/threads:2", 50e6}})
@@ -57,6 +66,11 @@ public:
     }
 
 private:
+    static std::string ratio_text(double cost, double first_cost, double discs_ratio) {
+        char text[64];
+        std::snprintf(text, sizeof text, "%.2fx for %.2fx", cost / first_cost, discs_ratio);
+        return text;
+    }
     struct Row {
         std::string name;
         double discs, rate, ns;
@@ -66,6 +80,7 @@ private:
         return it == run.counters.end() ? 0.0 : it->second.value;
     }
     std::vector<Row> rows_;
+    std::map<std::string, double> fastest_ns_;  // ns per particle-step of the fastest repetition
 };
 
 }  // namespace soilbin::bench
