@@ -5,6 +5,8 @@
 
 #include <omp.h>
 
+#include "engines/reference/resize_with_room.hpp"
+
 namespace soilbin::reference {
 
 bool NeighbourList::update(const Discs& discs, bool force) {
@@ -100,10 +102,10 @@ void NeighbourList::rebuild(const Discs& d) {
             offsets.assign(threads + 1, 0);
             for (std::size_t t = 0; t < threads; ++t) offsets[t + 1] = offsets[t] + found_[t].pairs.size();
             const std::size_t total = offsets[threads];
-            scratch_.resize(total);
-            scratch_es_N_.resize(total);
-            first_disc_.resize(total);
-            second_disc_.resize(total);
+            resize_with_room(scratch_, total);
+            resize_with_room(scratch_es_N_, total);
+            resize_with_room(first_disc_, total);
+            resize_with_room(second_disc_, total);
             first_pair_.resize(n + 1);
             first_pair_[n] = total;
         }

@@ -88,7 +88,7 @@ void ReferenceEngine::link_bonds_to_pairs() {
 
 void ReferenceEngine::find_intact_pairs() {
     const auto& pairs = list_.pairs();
-    pair_intact_.resize(pairs.size());
+    resize_with_room(pair_intact_, pairs.size());
     const auto n = static_cast<std::ptrdiff_t>(pairs.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t p = 0; p < n; ++p)

@@ -21,6 +21,7 @@
 #include "engines/reference/neighbour_list.hpp"
 #include "engines/reference/open_sums.hpp"
 #include "engines/reference/pair_block.hpp"
+#include "engines/reference/resize_with_room.hpp"
 #include "engines/reference/rigid_neighbours.hpp"
 #include "engines/reference/thread_split.hpp"
 
@@ -65,7 +66,8 @@ private:
         std::vector<double> fn_N, fs_N, nx, ny;  // scalar forces; contact normal, i towards j
         std::vector<std::uint8_t> dashpots;
         void resize(std::size_t n) {
-            fn_N.resize(n), fs_N.resize(n), nx.resize(n), ny.resize(n), dashpots.resize(n);
+            for (auto* v : {&fn_N, &fs_N, &nx, &ny}) resize_with_room(*v, n);
+            resize_with_room(dashpots, n);
         }
     };
     // A disc's contact with a tool this step, summed into the tool's load in disc order.

@@ -1,0 +1,15 @@
+#pragma once
+// Sizes a rebuild's array with room to spare. The counts change a little at
+// every rebuild; an array moved to fresh memory each time it grows costs page
+// faults that cost more than the rest of the step (docs/performance.md).
+#include <vector>
+
+namespace soilbin::reference {
+
+template <class T>
+void resize_with_room(std::vector<T>& v, std::size_t n) {
+    if (v.capacity() < n) v.reserve(n + n / 8);
+    v.resize(n);
+}
+
+}  // namespace soilbin::reference
