@@ -9,20 +9,11 @@
 
 namespace soilbin::reference {
 
-bool NeighbourList::update(const Discs& discs, bool force) {
-    if (force || discs.size() != x_at_build_.size() || moved_too_far(discs)) {
-        rebuild(discs);
-        return true;
-    }
-    return false;
-}
-
 bool NeighbourList::update(const Discs& discs, bool force, double worst_move_sq_m2) {
-    if (force || discs.size() != x_at_build_.size() || worst_move_sq_m2 > rebuild_move_sq_m2()) {
-        rebuild(discs);
-        return true;
-    }
-    return false;
+    const bool due = force || discs.size() != x_at_build_.size() ||
+                     (worst_move_sq_m2 < 0.0 ? moved_too_far(discs) : worst_move_sq_m2 > rebuild_move_sq_m2());
+    if (due) rebuild(discs);
+    return due;
 }
 
 bool NeighbourList::moved_too_far(const Discs& d) const {

@@ -23,10 +23,10 @@ public:
     // Forgets every pair and its history (after discs were added or removed).
     void reset() { pairs_.clear(); es_N_.clear(); x_at_build_.clear(); first_pair_.clear(); }
     // Rebuilds if needed (or always when forced); returns true if it rebuilt.
-    bool update(const Discs& discs, bool force = false);
-    // The same, for a caller that has tracked the largest squared move of any
-    // disc since the last build (x - x_at_build, y - y_at_build) itself.
-    bool update(const Discs& discs, bool force, double worst_move_sq_m2);
+    // A caller that has tracked the largest squared move of any disc since
+    // the last build (x - x_at_build, y - y_at_build) passes it; without one
+    // (negative) the list scans the discs itself.
+    bool update(const Discs& discs, bool force = false, double worst_move_sq_m2 = -1.0);
     // Where the discs were at the last build, m.
     const double* x_at_build() const { return x_at_build_.data(); }
     const double* y_at_build() const { return y_at_build_.data(); }

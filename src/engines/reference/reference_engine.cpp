@@ -97,8 +97,7 @@ void ReferenceEngine::find_intact_pairs() {
 
 void ReferenceEngine::update_neighbours(bool force) {
     const Discs& d = world_.discs;
-    const bool rebuilt = worst_move_sq_m2_ < 0.0 ? list_.update(d, force) : list_.update(d, force, worst_move_sq_m2_);
-    if (rebuilt) {
+    if (list_.update(d, force, worst_move_sq_m2_)) {
         results_.resize(list_.pairs().size());
         find_intact_pairs();
         rigid_.rebuild(scenario_.bin, d, world_.tools, wall_es_, tool_es_);
