@@ -1,13 +1,16 @@
 #pragma once
 // One block of listed pairs through the law, several pairs at a time: the
-// kinematics (bonds::disc_disc_kinematics) and the law (select_law.hpp) of
-// each pair, with no branch, into flat arrays the sweep then adds to the discs
-// one pair at a time. The lanes do the scalar operations in the scalar order,
-// so every number is the one a pair-by-pair loop gives.
+// pairs' discs laid out field by field from their records (disc_records.hpp),
+// then the kinematics (bonds::disc_disc_kinematics) and the law
+// (select_law.hpp) of each pair, with no branch, into flat arrays the sweep
+// then adds to the discs one pair at a time. The lanes do the scalar
+// operations in the scalar order, so every number is the one a pair-by-pair
+// loop gives.
 #include <cstdint>
 #include <vector>
 
 #include "bonds/contact_law.hpp"
+#include "engines/reference/disc_records.hpp"
 #include "engines/reference/neighbour_list.hpp"
 #include "state/world.hpp"
 
@@ -23,6 +26,10 @@ struct PairBlock {
     // 0 when the pair is apart and not bonded: it adds nothing, and its spring
     // is cleared (pair_acts in engines/common/disc_loads.hpp).
     std::vector<std::int32_t> acts;
+    // The discs of kTile pairs at a time, field by field (disc_records.hpp): i's and j's.
+    static constexpr std::size_t kTile = 64;
+    alignas(64) double rows_i[kDiscFields][kTile];
+    alignas(64) double rows_j[kDiscFields][kTile];
 
     void reserve(std::size_t n);
 };
@@ -32,8 +39,8 @@ struct PairBlock {
 // reaching disc end_disc or beyond is left alone (its lane reads its first
 // disc twice, and is not used): it was evaluated before, and its second disc
 // may be moving.
-void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const Discs& discs, const std::int32_t* intact,
-                         NeighbourList& list, std::size_t first_pair, std::size_t end_pair, std::size_t end_disc,
-                         PairBlock& block);
+void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRing& records,
+                         const std::int32_t* intact, NeighbourList& list, std::size_t first_pair,
+                         std::size_t end_pair, std::size_t end_disc, PairBlock& block);
 
 }  // namespace soilbin::reference

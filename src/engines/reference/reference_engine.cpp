@@ -118,6 +118,7 @@ void ReferenceEngine::step() {
     tallies_.resize(threads);
     for (ThreadTally& tally : tallies_) tally.worst_move_sq_m2 = 0.0;  // a smaller team leaves some unswept
     pair_blocks_.resize(threads);
+    disc_rings_.resize(threads);
     open_sums_.resize(threads);
     if (split_.threads() != threads || split_.first(threads) != d.size()) split_.reset(threads, d.size());
 
@@ -176,7 +177,11 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
     OpenSums& sums = open_sums_[thread];
     sums.reserve(kMoveBlock + span + 1);
     std::size_t opened = first;
+    // Its record (disc_records.hpp) is copied then too, for the pairs that reach it.
+    DiscRing& records = disc_rings_[thread];
+    records.reserve(kMoveBlock + span + 1);
     const auto open_up_to = [&](std::size_t k_end) {
+        records.copy(d, opened, std::max(opened, std::min(end, k_end)));
         for (; opened < std::min(end, k_end); ++opened) {
             LoadSum& sum = sums[opened];
             sum = LoadSum{};
@@ -214,7 +219,7 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
         }
         open_up_to(block_end + span);
         const std::size_t block_pair = list_.first_pair(block);
-        evaluate_pair_block(soil_, dt_s_, d, pair_intact_.data(), list_, block_pair, list_.first_pair(block_end),
+        evaluate_pair_block(soil_, dt_s_, records, pair_intact_.data(), list_, block_pair, list_.first_pair(block_end),
                             end, results);
         add_block_pairs(block, block_end, end, results, sums, tally);
         // The block's discs have all their pairs in now.

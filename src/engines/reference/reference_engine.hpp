@@ -4,7 +4,8 @@
 // (v += dt F / m, then x += dt v) with each disc's own dashpot terms implicit
 // (bonds/implicit_damping.hpp).
 //
-// Each thread sweeps a range of discs in blocks of 64: the block's pairs go
+// Each thread sweeps a range of discs in blocks of 64: the discs the block's
+// pairs reach are copied into records (disc_records.hpp), the block's pairs go
 // through the law several at a time (pair_block.hpp), then each pair adds its
 // load to both its discs, and the block's discs, whose sums are then complete,
 // add their walls and tools and move. Every disc's sum runs in the order of a
@@ -138,6 +139,7 @@ private:
     std::vector<double> busy_s_;
     std::vector<PairBlock> pair_blocks_;  // one per thread
     std::vector<OpenSums> open_sums_;     // one per thread
+    std::vector<DiscRing> disc_rings_;    // one per thread
     std::vector<std::int32_t> pair_intact_;  // 1 while listed pair p's bond holds
     // Tangential spring history of disc-wall and disc-tool contacts, [surface][disc].
     std::vector<std::vector<double>> wall_es_, tool_es_;
