@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <thread>
 
 #include <omp.h>
 
+#include "engines/reference/transpose8.hpp"
 #include "geometry/rigid_surfaces.hpp"
 #include "motion/motion.hpp"
 #include "scenario/derived.hpp"
@@ -377,7 +379,20 @@ double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const Ope
     alignas(64) double fx[kMoveBlock], fy[kMoveBlock], torque[kMoveBlock];
     alignas(64) double xx[kMoveBlock], xy[kMoveBlock], yy[kMoveBlock], xw[kMoveBlock], yw[kMoveBlock],
         ww[kMoveBlock];
-    for (std::size_t b = 0; b < n; ++b) {
+    std::size_t b = 0;
+#if defined(__AVX512F__)
+    // Eight discs at a time: a sum's first eight fields are fx, fy, torque, xx, xy, yy, xw, yw.
+    static_assert(offsetof(LoadSum, damping) == 3 * sizeof(double) && sizeof(LoadSum) == 9 * sizeof(double));
+    for (; b + 8 <= n; b += 8) {
+        __m512d in[8], out[8];
+        for (std::size_t l = 0; l < 8; ++l) in[l] = _mm512_loadu_pd(&sums[first + b + l].fx_N);
+        transpose8(in, out);
+        double* const fields[8] = {fx, fy, torque, xx, xy, yy, xw, yw};
+        for (int f = 0; f < 8; ++f) _mm512_store_pd(fields[f] + b, out[f]);
+        for (std::size_t l = 0; l < 8; ++l) ww[b + l] = sums[first + b + l].damping.ww;
+    }
+#endif
+    for (; b < n; ++b) {
         const LoadSum& sum = sums[first + b];
         fx[b] = sum.fx_N;
         fy[b] = sum.fy_N;
