@@ -18,7 +18,7 @@ void PairBlock::reserve(std::size_t n) {
 
 namespace {
 // Discs disc[0..7]'s fields into rows[f][lane0 .. lane0 + 7], f a DiscField.
-[[gnu::always_inline]] inline void load_disc_rows(const DiscRing& records, const std::int32_t disc[8],
+[[gnu::always_inline]] inline void load_disc_rows(const DiscRecords& records, const std::int32_t disc[8],
                                                   double (&rows)[kDiscFields][PairBlock::kTile], std::size_t lane0) {
 #if defined(__AVX512F__)
     __m512d in[8], out[8];
@@ -73,7 +73,7 @@ void evaluate_tile(const bonds::LawParams& law, double dt_s, const std::int32_t*
 }
 }  // namespace
 
-void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRing& records,
+void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRecords& records,
                          const std::int32_t* intact, NeighbourList& list, std::size_t first_pair,
                          std::size_t end_pair, std::size_t end_disc, PairBlock& block) {
     const std::size_t n = end_pair - first_pair;

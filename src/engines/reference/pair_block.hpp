@@ -39,7 +39,7 @@ struct PairBlock {
 // reaching disc end_disc or beyond is left alone (its lane reads its first
 // disc twice, and is not used): it was evaluated before, and its second disc
 // may be moving.
-void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRing& records,
+void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRecords& records,
                          const std::int32_t* intact, NeighbourList& list, std::size_t first_pair,
                          std::size_t end_pair, std::size_t end_disc, PairBlock& block);
 

@@ -120,7 +120,7 @@ void ReferenceEngine::step() {
     tallies_.resize(threads);
     for (ThreadTally& tally : tallies_) tally.worst_move_sq_m2 = 0.0;  // a smaller team leaves some unswept
     pair_blocks_.resize(threads);
-    disc_rings_.resize(threads);
+    disc_records_.resize(threads);
     open_sums_.resize(threads);
     if (split_.threads() != threads || split_.first(threads) != d.size()) split_.reset(threads, d.size());
 
@@ -180,10 +180,10 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
     sums.reserve(kMoveBlock + span + 1);
     std::size_t opened = first;
     // Its record (disc_records.hpp) is copied then too, for the pairs that reach it.
-    DiscRing& records = disc_rings_[thread];
+    DiscRecords& records = disc_records_[thread];
     records.reserve(kMoveBlock + span + 1);
     const auto open_up_to = [&](std::size_t k_end) {
-        records.copy(d, opened, std::max(opened, std::min(end, k_end)));
+        copy_disc_records(d, opened, std::max(opened, std::min(end, k_end)), records);
         for (; opened < std::min(end, k_end); ++opened) {
             LoadSum& sum = sums[opened];
             sum = LoadSum{};

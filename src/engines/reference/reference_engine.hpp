@@ -139,7 +139,7 @@ private:
     std::vector<double> busy_s_;
     std::vector<PairBlock> pair_blocks_;  // one per thread
     std::vector<OpenSums> open_sums_;     // one per thread
-    std::vector<DiscRing> disc_rings_;    // one per thread
+    std::vector<DiscRecords> disc_records_;  // one per thread
     std::vector<std::int32_t> pair_intact_;  // 1 while listed pair p's bond holds
     // Tangential spring history of disc-wall and disc-tool contacts, [surface][disc].
     std::vector<std::vector<double>> wall_es_, tool_es_;

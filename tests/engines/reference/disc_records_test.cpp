@@ -7,7 +7,7 @@
 #include "engines/reference/disc_records.hpp"
 
 using namespace soilbin;
-using reference::DiscRing;
+using reference::DiscRecords;
 
 namespace {
 
@@ -25,7 +25,7 @@ Discs numbered_discs(std::size_t n) {
     return d;
 }
 
-void require_records(const DiscRing& ring, const Discs& d, std::size_t first, std::size_t end) {
+void require_records(const DiscRecords& ring, const Discs& d, std::size_t first, std::size_t end) {
     for (std::size_t k = first; k < end; ++k) {
         INFO("disc " << k);
         const double* f = ring[k].field;
@@ -42,13 +42,13 @@ void require_records(const DiscRing& ring, const Discs& d, std::size_t first, st
 
 TEST_CASE("a disc ring's records hold their discs' numbers across odd starts and wrap-around", "[reference]") {
     const Discs d = numbered_discs(100);
-    DiscRing ring;
+    DiscRecords ring;
     ring.reserve(40);  // 64 slots
-    ring.copy(d, 13, 60);  // starts off a multiple of eight, ends off one
+    reference::copy_disc_records(d, 13, 60, ring);  // starts off a multiple of eight, ends off one
     require_records(ring, d, 13, 60);
-    ring.copy(d, 60, 61);  // one disc
-    ring.copy(d, 61, 90);  // on past the ring's end: slots 61-63, then 0-25 again
+    reference::copy_disc_records(d, 60, 61, ring);  // one disc
+    reference::copy_disc_records(d, 61, 90, ring);  // on past the ring's end: slots 61-63, then 0-25 again
     require_records(ring, d, 26, 90);
-    ring.copy(d, 90, 90);  // nothing
+    reference::copy_disc_records(d, 90, 90, ring);  // nothing
     require_records(ring, d, 26, 90);
 }
