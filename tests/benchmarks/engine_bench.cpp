@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <omp.h>
+#include <sched.h>
 
 #include "engines/engine.hpp"
 #include "observers/progress.hpp"
@@ -40,6 +42,35 @@ const Bed& bed(const std::string& scenario_path) {
     return found->second;
 }
 
+// Holds the calling thread on one CPU, the first the process may use, while
+// it lives. This machine's two CPUs run at different speeds (by up to 30%,
+// changing from minute to minute): a one-thread run the scheduler moves
+// between them mixes the two, and two scaling bins landing on different
+// ones give a cost ratio that says nothing of the kernel (docs/performance.md).
+class PinnedToOneCpu {
+public:
+    PinnedToOneCpu() {
+        if (sched_getaffinity(0, sizeof(saved_), &saved_) != 0) return;
+        for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+            if (!CPU_ISSET(cpu, &saved_)) continue;
+            cpu_set_t one;
+            CPU_ZERO(&one);
+            CPU_SET(cpu, &one);
+            pinned_ = sched_setaffinity(0, sizeof(one), &one) == 0;
+            return;
+        }
+    }
+    ~PinnedToOneCpu() {
+        if (pinned_) sched_setaffinity(0, sizeof(saved_), &saved_);
+    }
+    PinnedToOneCpu(const PinnedToOneCpu&) = delete;
+    PinnedToOneCpu& operator=(const PinnedToOneCpu&) = delete;
+
+private:
+    cpu_set_t saved_{};
+    bool pinned_ = false;
+};
+
 // Steps a fresh copy of the bed from t = 0 (the shanks start moving at once):
 // enough steps per iteration to cover neighbour-list rebuilds and the first
 // bond failures, few enough for Box2D to finish in seconds.
@@ -47,6 +78,10 @@ void run_engine(benchmark::State& state, const std::string& scenario_path, const
                 int threads) {
     const Bed& b = bed(scenario_path);
     omp_set_num_threads(threads);
+    // One thread runs on one CPU; two threads keep both (their team was made
+    // unpinned, before any one-thread run, when the beds were prepared).
+    std::optional<PinnedToOneCpu> pinned;
+    if (threads == 1) pinned.emplace();
     std::int64_t particle_steps = 0;
     for (auto _ : state) {
         state.PauseTiming();
