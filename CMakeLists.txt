@@ -52,6 +52,8 @@ add_library(soilbin_core STATIC
   src/state/world.cpp
   src/engines/reference/neighbour_list.cpp
   src/engines/reference/pair_block.cpp
+  src/engines/reference/pair_incidence.cpp
+  src/engines/reference/pair_sums.cpp
   src/engines/reference/disc_records.cpp
   src/engines/reference/thread_split.cpp
   src/engines/reference/rigid_neighbours.cpp
@@ -105,6 +107,7 @@ set_source_files_properties(src/packing/file_packing.cpp src/pictures/results_fi
 # loops over pairs can run several at once; the results are the same bits.
 set(SOILBIN_KERNEL_SOURCES src/engines/reference/reference_engine.cpp src/engines/reference/neighbour_list.cpp
     src/engines/reference/pair_block.cpp src/engines/reference/disc_records.cpp
+    src/engines/reference/pair_incidence.cpp src/engines/reference/pair_sums.cpp
     src/engines/reference/rigid_neighbours.cpp src/engines/common/disc_loads.cpp)
 set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno)
 if(SOILBIN_NATIVE)
@@ -158,6 +161,7 @@ if(SOILBIN_TESTS)
     tests/engines/reference/select_law_test.cpp
     tests/engines/reference/thread_split_test.cpp
     tests/engines/reference/disc_records_test.cpp
+    tests/engines/reference/pair_incidence_test.cpp
     tests/simulation/paper_scenarios_test.cpp
     tests/simulation/float_cases_test.cpp
     tests/cli/cli_test.cpp

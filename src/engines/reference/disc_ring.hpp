@@ -3,8 +3,7 @@
 // the block it is on to the farthest disc that block's pairs reach
 // (NeighbourList::max_span). Disc k lives in slot k mod the ring's size, so
 // that the values stay in cache instead of streaming a whole bin's worth
-// through memory each step. The load sums (open_sums.hpp) and the disc
-// records (disc_records.hpp) are kept so.
+// through memory each step. The disc records (disc_records.hpp) are kept so.
 #include <bit>
 #include <vector>
 

@@ -11,9 +11,8 @@
 namespace soilbin::reference {
 
 void PairBlock::reserve(std::size_t n) {
-    if (nx.size() >= n) return;
-    for (auto* v : {&nx, &ny, &delta_m, &fn_N, &fs_N, &cn_Ns_per_m, &cs_Ns_per_m}) v->resize(n);
-    for (auto* v : {&failed, &acts}) v->resize(n);
+    if (failed.size() >= n) return;
+    for (auto* v : {&failed, &touching}) v->resize(n);
 }
 
 namespace {
@@ -33,9 +32,12 @@ namespace {
 }
 
 // Pairs [first_pair, first_pair + m) of the list (m <= PairBlock::kTile), with
-// their discs' fields in the block's rows, into entries [at, at + m).
+// their discs' fields in the block's rows, into the block's forces (then the
+// ring's records) and its entries from `at` on.
+template <bool ReachesPast>
 void evaluate_tile(const bonds::LawParams& law, double dt_s, const std::int32_t* intact, NeighbourList& list,
-                   std::size_t first_pair, std::size_t m, std::size_t end_disc, PairBlock& block, std::size_t at) {
+                   std::size_t first_pair, std::size_t m, std::size_t end_disc, const PairForces* kept,
+                   PairBlock& block, std::size_t at) {
     const double *xi = block.rows_i[kX], *yi = block.rows_i[kY], *vxi = block.rows_i[kVx];
     const double *vyi = block.rows_i[kVy], *wi = block.rows_i[kW], *ri = block.rows_i[kR];
     const double *xj = block.rows_j[kX], *yj = block.rows_j[kY], *vxj = block.rows_j[kVx];
@@ -43,13 +45,19 @@ void evaluate_tile(const bonds::LawParams& law, double dt_s, const std::int32_t*
     const std::int32_t* second = list.second_discs() + first_pair;
     double* es = list.springs_N().data() + first_pair;
     intact += first_pair;
-    double *nx = block.nx.data() + at, *ny = block.ny.data() + at, *delta = block.delta_m.data() + at;
-    double *fn = block.fn_N.data() + at, *fs = block.fs_N.data() + at;
-    double *cn = block.cn_Ns_per_m.data() + at, *cs = block.cs_Ns_per_m.data() + at;
-    std::int32_t *failed = block.failed.data() + at, *acts = block.acts.data() + at;
+    double *nx = block.forces[kNx], *ny = block.forces[kNy], *fn = block.forces[kFn], *fs = block.forces[kFs];
+    double *cn = block.forces[kCn], *cs = block.forces[kCs];
+    // Only read where ReachesPast: the forces of the pairs evaluated by the thread of their second disc.
+    const double *knx = nullptr, *kny = nullptr, *kfn = nullptr, *kfs = nullptr, *kcn = nullptr, *kcs = nullptr;
+    if constexpr (ReachesPast) {
+        knx = kept->nx.data() + first_pair, kny = kept->ny.data() + first_pair;
+        kfn = kept->fn_N.data() + first_pair, kfs = kept->fs_N.data() + first_pair;
+        kcn = kept->cn_Ns_per_m.data() + first_pair, kcs = kept->cs_Ns_per_m.data() + first_pair;
+    }
+    std::int32_t *failed = block.failed.data() + at, *touching = block.touching.data() + at;
 #pragma omp simd
     for (std::size_t q = 0; q < m; ++q) {
-        const bool reaches_past_end = static_cast<std::size_t>(second[q]) >= end_disc;
+        const bool reaches_past_end = ReachesPast && static_cast<std::size_t>(second[q]) >= end_disc;
         const double dx = xj[q] - xi[q], dy = yj[q] - yi[q];
         const double dist_sq = dx * dx + dy * dy;
         const bonds::DiscPairKinematics k =
@@ -58,28 +66,46 @@ void evaluate_tile(const bonds::LawParams& law, double dt_s, const std::int32_t*
         const bool bonded = intact[q] != 0;
         const SelectedForce f = select_pair_force(law, k.kin.delta_m, k.kin.sum_radii_m, k.kin.vn_m_per_s,
                                                   k.kin.vt_m_per_s, dt_s, es[q], bonded);
+        // A pair that does not act adds nothing: its forces and dashpots are zero.
         const bool adds = pair_acts(bonded, dist_sq, k.kin.sum_radii_m);
-        nx[q] = k.frame.n.x;
-        ny[q] = k.frame.n.y;
-        delta[q] = k.kin.delta_m;
-        fn[q] = f.fn_N;
-        fs[q] = f.fs_N;
-        cn[q] = f.cn_Ns_per_m;
-        cs[q] = f.cs_Ns_per_m;
+        nx[q] = reaches_past_end ? knx[q] : k.frame.n.x;
+        ny[q] = reaches_past_end ? kny[q] : k.frame.n.y;
+        fn[q] = reaches_past_end ? kfn[q] : adds ? f.fn_N : 0.0;
+        fs[q] = reaches_past_end ? kfs[q] : adds ? f.fs_N : 0.0;
+        cn[q] = reaches_past_end ? kcn[q] : adds ? f.cn_Ns_per_m : 0.0;
+        cs[q] = reaches_past_end ? kcs[q] : adds ? f.cs_Ns_per_m : 0.0;
         es[q] = reaches_past_end ? es[q] : adds ? f.es_N : 0.0;
-        failed[q] = f.failed;
-        acts[q] = adds;
+        failed[q] = reaches_past_end ? 0 : f.failed;
+        touching[q] = !reaches_past_end & adds & (k.kin.delta_m > 0.0);
     }
+}
+
+// The tile's m pairs' forces into the ring's records from `slot` on (no wrap within).
+void store_pair_records(const PairBlock& block, std::size_t m, PairRing& ring, std::size_t slot) {
+    std::size_t q = 0;
+#if defined(__AVX512F__)
+    for (; q + 8 <= m; q += 8) {
+        __m512d in[8], out[8];
+        for (int f = 0; f < kPairFields; ++f) in[f] = _mm512_load_pd(block.forces[f] + q);
+        in[6] = in[7] = _mm512_setzero_pd();
+        transpose8(in, out);
+        for (std::size_t l = 0; l < 8; ++l) _mm512_store_pd(ring[slot + q + l].field, out[l]);
+    }
+#endif
+    for (; q < m; ++q)
+        for (int f = 0; f < kPairFields; ++f) ring[slot + q].field[f] = block.forces[f][q];
 }
 }  // namespace
 
 void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRecords& records,
                          const std::int32_t* intact, NeighbourList& list, std::size_t first_pair,
-                         std::size_t end_pair, std::size_t end_disc, PairBlock& block) {
+                         std::size_t end_pair, std::size_t end_disc, const PairForces* kept, PairRing& ring,
+                         PairBlock& block) {
     const std::size_t n = end_pair - first_pair;
     block.reserve(n);
-    for (std::size_t tile0 = 0; tile0 < n; tile0 += PairBlock::kTile) {
-        const std::size_t m = std::min(PairBlock::kTile, n - tile0);
+    for (std::size_t tile0 = 0, m = 0; tile0 < n; tile0 += m) {
+        // A tile ends where the ring wraps round.
+        m = std::min({PairBlock::kTile, n - tile0, ring.size() - ring.slot(first_pair + tile0)});
         const std::int32_t* first = list.first_discs() + first_pair + tile0;
         const std::int32_t* second = list.second_discs() + first_pair + tile0;
         // The tile's discs, eight pairs at a time (the last eight padded with the tile's first pair).
@@ -94,7 +120,9 @@ void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRec
             load_disc_rows(records, i8, block.rows_i, q0);
             load_disc_rows(records, j8, block.rows_j, q0);
         }
-        evaluate_tile(law, dt_s, intact, list, first_pair + tile0, m, end_disc, block, tile0);
+        if (kept) evaluate_tile<true>(law, dt_s, intact, list, first_pair + tile0, m, end_disc, kept, block, tile0);
+        else evaluate_tile<false>(law, dt_s, intact, list, first_pair + tile0, m, end_disc, kept, block, tile0);
+        store_pair_records(block, m, ring, ring.slot(first_pair + tile0));
     }
 }
 

@@ -7,7 +7,6 @@
 
 #include <omp.h>
 
-#include "engines/reference/transpose8.hpp"
 #include "geometry/rigid_surfaces.hpp"
 #include "motion/motion.hpp"
 #include "scenario/derived.hpp"
@@ -27,8 +26,8 @@ inline void wait_a_turn(std::uint64_t& turns) {
 #endif
 }
 
-// Discs that move together: their update runs several at a time.
-constexpr std::size_t kMoveBlock = 64;
+// Discs that sum their pairs and move together (blocks start at its multiples).
+constexpr std::size_t kMoveBlock = BlockLoads::kDiscs;
 
 // Verlet skin: half the smallest diameter. The results do not depend on it (a
 // test). On the paper bed this lists 3% more pairs than half this skin and
@@ -68,9 +67,6 @@ void ReferenceEngine::set_uniform_friction_deg(double friction_deg) {
 
 void ReferenceEngine::restore_friction() {
     soil_ = soil_law(scenario_);
-    normal_dashpot_Ns_per_m_[1] = soil_.eta_n_Ns_per_m;
-    normal_dashpot_Ns_per_m_[2] = soil_.eta_t_Ns_per_m;
-    tangential_dashpot_Ns_per_m_[1] = soil_.eta_s_Ns_per_m;
     wall_ = rigid_law(scenario_, scenario_.bin.wall_friction_deg);
     tool_law_ = tool_laws(scenario_, world_.tools);
 }
@@ -100,7 +96,8 @@ void ReferenceEngine::find_intact_pairs() {
 void ReferenceEngine::update_neighbours(bool force) {
     const Discs& d = world_.discs;
     if (list_.update(d, force, worst_move_sq_m2_)) {
-        results_.resize(list_.pairs().size());
+        kept_.resize(list_.pairs().size());
+        incidence_.rebuild(list_, d.size(), kMoveBlock);
         find_intact_pairs();
         rigid_.rebuild(scenario_.bin, d, world_.tools, wall_es_, tool_es_);
     } else if (rigid_.tools_moved_too_far(world_.tools)) {
@@ -120,8 +117,9 @@ void ReferenceEngine::step() {
     tallies_.resize(threads);
     for (ThreadTally& tally : tallies_) tally.worst_move_sq_m2 = 0.0;  // a smaller team leaves some unswept
     pair_blocks_.resize(threads);
+    pair_rings_.resize(threads);
+    block_loads_.resize(threads);
     disc_records_.resize(threads);
-    open_sums_.resize(threads);
     if (split_.threads() != threads || split_.first(threads) != d.size()) split_.reset(threads, d.size());
 
     if (ready_threads_ != threads) {
@@ -155,18 +153,17 @@ void ReferenceEngine::step() {
 
 // One thread's share of a step: the discs [first, end) of range `thread`.
 // Every pair is evaluated while both its discs are still where the step
-// began, and adds its load to both; a disc moves once all its pairs are in. A
-// pair belongs to its first disc i, except one reaching into this range from
-// an earlier one (i before `first`): the thread of j evaluates and keeps it,
-// first thing, and then flags that it has (ready_). The thread of i waits for
-// that flag before it adds the kept pairs to its last discs and moves them;
-// a thread never waits for an earlier one, so no barrier is needed. Then block
-// by block: the block's pairs are evaluated, then added, disc k by disc k in
-// ascending order, to k and to j; once a block has passed, its discs' pairs
-// are all in (those with lower discs came earlier), so they get their walls
-// and tools and move. Every disc's sum runs body, pairs in ascending order of
-// the other disc, walls, tools: the order of a plain serial loop.
-// Called inside the parallel region.
+// began, and a disc moves once all its pairs have been. A pair belongs to its
+// first disc i, except one reaching into this range from an earlier one (i
+// before `first`): the thread of j evaluates and keeps it, first thing, and
+// then flags that it has (ready_). The thread of i waits for that flag before
+// it takes the kept pairs into its last discs' sums; a thread never waits for
+// an earlier one, so no barrier is needed. Then block by block: the block's
+// pairs go through the law into the thread's ring (PairRing), and once they
+// have, the block's discs have all their pairs there (those with lower discs
+// came earlier), so each sums them (PairIncidence gives the order: body,
+// pairs by the other disc, then walls and tools, as a plain serial loop
+// would) and moves. Called inside the parallel region.
 template <class FirstOf>
 void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf& first_of, ThreadTally& tally) {
     const std::size_t first = first_of(thread), end = first_of(thread + 1);
@@ -175,32 +172,22 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
     const Discs& d = world_.discs;
     const std::size_t span = list_.max_span();
 
-    // A disc's sum opens with its body load, before the first pair reaching it.
-    OpenSums& sums = open_sums_[thread];
-    sums.reserve(kMoveBlock + span + 1);
-    std::size_t opened = first;
-    // Its record (disc_records.hpp) is copied then too, for the pairs that reach it.
+    // A disc's record (disc_records.hpp) is copied before the first pair reaching it is evaluated.
     DiscRecords& records = disc_records_[thread];
     records.reserve(kMoveBlock + span + 1);
+    std::size_t opened = first;
     const auto open_up_to = [&](std::size_t k_end) {
-        copy_disc_records(d, opened, std::max(opened, std::min(end, k_end)), records);
-        for (; opened < std::min(end, k_end); ++opened) {
-            LoadSum& sum = sums[opened];
-            sum = LoadSum{};
-            add_body_load(sum, d.m_kg[opened], d.inertia_kgm2[opened], d.velocity(opened), d.w_rad_per_s[opened],
-                          gravity_m_per_s2_, global_damping_per_s_);
-        }
+        const std::size_t to = std::max(opened, std::min(end, k_end));
+        copy_disc_records(d, opened, to, records);
+        opened = to;
     };
-    open_up_to(first + kMoveBlock + span);
-    // Pairs from lower discs come first in a disc's sum; those from discs
-    // before `first` are evaluated here and added in the list's order, which
-    // is each disc's ascending order of the other disc.
+    PairRing& ring = pair_rings_[thread];
+    ring.reserve(incidence_.ring_size());
+    // The pairs from discs before `first`.
     const std::int32_t* second = list_.second_discs();
     for (std::size_t p = list_.first_pair(first > span ? first - span : 0); p < list_.first_pair(first); ++p) {
         const auto j = static_cast<std::size_t>(second[p]);
-        if (j < first || j >= end) continue;
-        keep_pair(p, tally);
-        add_kept_pair(sums[j], static_cast<std::int32_t>(p << 1 | 1), d.r_m[j]);
+        if (j >= first && j < end) keep_pair(p, ring, tally);
     }
     ready_[thread].step.store(step_serial_, std::memory_order_release);
     // The later threads that evaluate pairs of this range's last discs.
@@ -210,112 +197,66 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
             while (ready_[t].step.load(std::memory_order_acquire) != step_serial_) wait_a_turn(turns);
     };
     PairBlock& results = pair_blocks_[thread];
+    BlockLoads& loads = block_loads_[thread];
     const std::vector<std::int32_t>& near_rigid = rigid_.near_any();
     auto next_near_rigid = std::lower_bound(near_rigid.begin(), near_rigid.end(), static_cast<std::int32_t>(first));
-    bool waited = false;
-    for (std::size_t block = first; block < end; block += kMoveBlock) {
-        const std::size_t block_end = std::min(end, block + kMoveBlock);
-        if (!waited && block_end + span > end) {  // from here on, discs may have pairs reaching past the end
+    const PairForces* kept = nullptr;  // once pairs may reach past the end
+    for (std::size_t block = first, block_end = 0; block < end; block = block_end) {
+        block_end = std::min(end, (block / kMoveBlock + 1) * kMoveBlock);
+        if (!kept && block_end + span > end) {  // from here on, discs may have pairs reaching past the end
             wait_for_kept_pairs();
-            waited = true;
+            kept = &kept_;
         }
         open_up_to(block_end + span);
-        const std::size_t block_pair = list_.first_pair(block);
-        evaluate_pair_block(soil_, dt_s_, records, pair_intact_.data(), list_, block_pair, list_.first_pair(block_end),
-                            end, results);
-        add_block_pairs(block, block_end, end, results, sums, tally);
-        // The block's discs have all their pairs in now.
+        const std::size_t block_pair = list_.first_pair(block), end_pair = list_.first_pair(block_end);
+        evaluate_pair_block(soil_, dt_s_, records, pair_intact_.data(), list_, block_pair, end_pair, end,
+                            thread + 1 < team ? kept : nullptr, ring, results);
+        tally_block_pairs(block_pair, end_pair, results, tally);
+        open_block_loads(d, block, block_end, gravity_m_per_s2_, global_damping_per_s_, loads);
+        add_pair_sums(incidence_, ring, d.r_m.data(), block, block_end, implicit_damping_, loads);
         for (; next_near_rigid != near_rigid.end() && static_cast<std::size_t>(*next_near_rigid) < block_end;
-             ++next_near_rigid)
-            add_rigid_loads(static_cast<std::size_t>(*next_near_rigid), sums[*next_near_rigid]);
-        tally.worst_move_sq_m2 = std::max(tally.worst_move_sq_m2, move_discs(block, block_end, sums));
+             ++next_near_rigid) {
+            const auto k = static_cast<std::size_t>(*next_near_rigid);
+            LoadSum sum = loads.get(k);
+            add_rigid_loads(k, sum);
+            loads.set(k, sum);
+        }
+        tally.worst_move_sq_m2 = std::max(tally.worst_move_sq_m2, move_discs(block, block_end, loads));
     }
     tally.finished_s = omp_get_wtime();
 }
 
-// The pairs (k, j) of the block's discs k in [block, block_end), through the
-// law already (`results`), added to k's sum and j's. Everything the loop reads
-// is held in locals, and the rare failures are listed after it, so that no
-// call inside makes the compiler read it all again for every pair.
-void ReferenceEngine::add_block_pairs(std::size_t block, std::size_t block_end, std::size_t end,
-                                      const PairBlock& results, OpenSums& sums, ThreadTally& tally) {
-    const std::size_t block_pair = list_.first_pair(block);
-    const std::size_t* first_pair = list_.first_pairs();
-    const std::int32_t* second = list_.second_discs();
-    const double* r = world_.discs.r_m.data();
-    const std::int32_t* acts = results.acts.data();
-    const double *nx = results.nx.data(), *ny = results.ny.data(), *delta = results.delta_m.data();
-    const double *fn = results.fn_N.data(), *fs = results.fs_N.data();
-    const double *cn = results.cn_Ns_per_m.data(), *cs = results.cs_Ns_per_m.data();
-    const bool implicit = implicit_damping_;
-    std::size_t touching = 0;
-    for (std::size_t k = block; k < block_end; ++k) {
-        LoadSum sum = sums[k];  // k's own pairs come next; held here, as no other disc is k
-        const double rk = r[k];
-        for (std::size_t p = first_pair[k]; p < first_pair[k + 1]; ++p) {
-            const auto j = static_cast<std::size_t>(second[p]);
-            if (j >= end) {
-                add_kept_pair(sum, static_cast<std::int32_t>(p << 1), rk);
-                continue;
-            }
-            const std::size_t q = p - block_pair;
-            if (!acts[q]) continue;
-            touching += delta[q] > 0.0;
-            ContactOutcome c;
-            const Vec2 n{nx[q], ny[q]};
-            c.frame = {n, perp(n)};
-            c.force.fn_N = fn[q];
-            c.force.fs_N = fs[q];
-            c.force.cn_Ns_per_m = cn[q];
-            c.force.cs_Ns_per_m = cs[q];
-            c.load = bonds::pair_load(c.frame, c.force, rk, r[j]);
-            add_pair_load(sum, sums[j], implicit, c, rk, r[j]);
-        }
-        sums[k] = sum;
-    }
-    tally.touching_pairs += touching;
-    const std::int32_t* failed = results.failed.data();
-    for (std::size_t p = block_pair; p < first_pair[block_end]; ++p)
-        if (failed[p - block_pair] && static_cast<std::size_t>(second[p]) < end)
-            tally.failures.push_back(
-                {p, list_.pairs()[p].bond, static_cast<bonds::FailureMode>(failed[p - block_pair])});
+// The touching pairs and the failures of the block's pairs [block_pair, end_pair).
+void ReferenceEngine::tally_block_pairs(std::size_t block_pair, std::size_t end_pair, const PairBlock& results,
+                                        ThreadTally& tally) const {
+    const std::int32_t *touching = results.touching.data(), *failed = results.failed.data();
+    const auto n = static_cast<std::int32_t>(end_pair - block_pair);
+    std::int32_t touches = 0;
+    for (std::int32_t q = 0; q < n; ++q) touches += touching[q];
+    tally.touching_pairs += static_cast<std::size_t>(touches);
+    for (std::int32_t q = 0; q < n; ++q)
+        if (failed[q])
+            tally.failures.push_back({block_pair + static_cast<std::size_t>(q), list_.pairs()[block_pair + q].bond,
+                                      static_cast<bonds::FailureMode>(failed[q])});
 }
 
-// The law for pair p, kept in results_ until its discs' threads add it.
-void ReferenceEngine::keep_pair(std::size_t p, ThreadTally& tally) {
+// The law for pair p, kept in kept_ for the thread of its first disc, and in
+// this thread's ring for its second.
+void ReferenceEngine::keep_pair(std::size_t p, PairRing& ring, ThreadTally& tally) {
     const PairEntry& pair = list_.pairs()[p];
     bool intact = pair_intact_[p] != 0;
-    ContactOutcome c;
-    if (!evaluate_disc_pair(soil_, world_.discs, pair.i, pair.j, intact, list_.springs_N()[p], dt_s_, c)) {
-        results_.dashpots[p] = PairResults::kApart;
-        return;
+    ContactOutcome c;  // all zero where the pair does not act
+    if (evaluate_disc_pair(soil_, world_.discs, pair.i, pair.j, intact, list_.springs_N()[p], dt_s_, c)) {
+        if (c.force.failed != bonds::FailureMode::none) tally.failures.push_back({p, pair.bond, c.force.failed});
+        if (c.touching) ++tally.touching_pairs;
     }
-    if (c.force.failed != bonds::FailureMode::none) tally.failures.push_back({p, pair.bond, c.force.failed});
-    if (c.touching) ++tally.touching_pairs;
-    results_.fn_N[p] = c.force.fn_N;
-    results_.fs_N[p] = c.force.fs_N;
-    results_.nx[p] = c.frame.n.x;
-    results_.ny[p] = c.frame.n.y;
-    const double cn = c.force.cn_Ns_per_m;
-    results_.dashpots[p] = static_cast<std::uint8_t>((cn == 0.0 ? 0 : cn == soil_.eta_n_Ns_per_m ? 1 : 2) |
-                                                     (c.force.cs_Ns_per_m == 0.0 ? 0 : 4));
-}
-
-// A kept pair's share for one of its discs (radius r_m): e >> 1 names the
-// pair, and e & 1 says whether the disc is its second disc j.
-[[gnu::always_inline]] inline void ReferenceEngine::add_kept_pair(LoadSum& sum, std::int32_t e, double r_m) const {
-    const auto p = static_cast<std::size_t>(e >> 1);
-    if (results_.dashpots[p] == PairResults::kApart) return;
-    // Disc j of a pair gets the opposite force and the lever -r (contact_law.hpp).
-    const double side = (e & 1) ? -1.0 : 1.0;
-    bonds::PairForce f;
-    f.fn_N = results_.fn_N[p];
-    f.fs_N = results_.fs_N[p];
-    const Vec2 n{results_.nx[p], results_.ny[p]};
-    const bonds::PairLoad load = bonds::pair_load({n, perp(n)}, f, r_m, r_m);
-    const std::uint8_t code = results_.dashpots[p];
-    add_contact_load(sum, implicit_damping_, n, normal_dashpot_Ns_per_m_[code & 3],
-                     tangential_dashpot_Ns_per_m_[code >> 2], side * load.force_on_i_N, load.torque_i_Nm, side * r_m);
+    double* ours = ring[ring.slot(p)].field;
+    ours[kNx] = kept_.nx[p] = c.frame.n.x;
+    ours[kNy] = kept_.ny[p] = c.frame.n.y;
+    ours[kFn] = kept_.fn_N[p] = c.force.fn_N;
+    ours[kFs] = kept_.fs_N[p] = c.force.fs_N;
+    ours[kCn] = kept_.cn_Ns_per_m[p] = c.force.cn_Ns_per_m;
+    ours[kCs] = kept_.cs_Ns_per_m[p] = c.force.cs_Ns_per_m;
 }
 
 // Failures are recorded once the step is over, so that no thread reads a
@@ -369,37 +310,15 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
     }
 }
 
-// The semi-implicit update of discs [first, end) (at most kMoveBlock) from
-// their complete loads, several discs at a time: the sums are first laid out
-// as arrays, and the update has no branch. Each lane does the scalar
-// operations in the scalar order, so the bits are the same. Returns the
+// The semi-implicit update of discs [first, end) (a block) from their complete
+// loads, several discs at a time; the update has no branch. Each lane does the
+// scalar operations in the scalar order, so the bits are the same. Returns the
 // largest squared move of these discs since the pair list's build.
-double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const OpenSums& sums) {
-    const std::size_t n = end - first;
-    alignas(64) double fx[kMoveBlock], fy[kMoveBlock], torque[kMoveBlock];
-    alignas(64) double xx[kMoveBlock], xy[kMoveBlock], yy[kMoveBlock], xw[kMoveBlock], yw[kMoveBlock],
-        ww[kMoveBlock];
-    std::size_t b = 0;
-#if defined(__AVX512F__)
-    // Eight discs at a time: a sum's first eight fields are fx, fy, torque, xx, xy, yy, xw, yw.
-    static_assert(offsetof(LoadSum, damping) == 3 * sizeof(double) && sizeof(LoadSum) == 9 * sizeof(double));
-    for (; b + 8 <= n; b += 8) {
-        __m512d in[8], out[8];
-        for (std::size_t l = 0; l < 8; ++l) in[l] = _mm512_loadu_pd(&sums[first + b + l].fx_N);
-        transpose8(in, out);
-        double* const fields[8] = {fx, fy, torque, xx, xy, yy, xw, yw};
-        for (int f = 0; f < 8; ++f) _mm512_store_pd(fields[f] + b, out[f]);
-        for (std::size_t l = 0; l < 8; ++l) ww[b + l] = sums[first + b + l].damping.ww;
-    }
-#endif
-    for (; b < n; ++b) {
-        const LoadSum& sum = sums[first + b];
-        fx[b] = sum.fx_N;
-        fy[b] = sum.fy_N;
-        torque[b] = sum.torque_Nm;
-        xx[b] = sum.damping.xx, xy[b] = sum.damping.xy, yy[b] = sum.damping.yy;
-        xw[b] = sum.damping.xw, yw[b] = sum.damping.yw, ww[b] = sum.damping.ww;
-    }
+double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const BlockLoads& loads) {
+    const std::size_t n = end - first, o = first - loads.base;
+    const double *fx = loads.fx_N + o, *fy = loads.fy_N + o, *torque = loads.torque_Nm + o;
+    const double *xx = loads.xx + o, *xy = loads.xy + o, *yy = loads.yy + o;
+    const double *xw = loads.xw + o, *yw = loads.yw + o, *ww = loads.ww + o;
     Discs& d = world_.discs;
     const double* m = d.m_kg.data() + first;
     const double* inertia = d.inertia_kgm2.data() + first;

@@ -6,9 +6,10 @@
 //
 // Each thread sweeps a range of discs in blocks of 64: the discs the block's
 // pairs reach are copied into records (disc_records.hpp), the block's pairs go
-// through the law several at a time (pair_block.hpp), then each pair adds its
-// load to both its discs, and the block's discs, whose sums are then complete,
-// add their walls and tools and move. Every disc's sum runs in the order of a
+// through the law several at a time (pair_block.hpp) into the thread's ring of
+// recent pairs, then each of the block's discs, whose pairs have all been
+// through the law by then, sums them (pair_sums.hpp), adds its walls and tools
+// and moves. Every disc's sum runs in the order of a
 // plain serial loop (body, pairs by the other disc's index, walls, tools), and
 // no two threads write the same number, so a run gives the same bits on any
 // number of threads (docs/performance.md).
@@ -20,8 +21,10 @@
 #include "engines/common/disc_loads.hpp"
 #include "engines/engine.hpp"
 #include "engines/reference/neighbour_list.hpp"
-#include "engines/reference/open_sums.hpp"
 #include "engines/reference/pair_block.hpp"
+#include "engines/reference/pair_forces.hpp"
+#include "engines/reference/pair_incidence.hpp"
+#include "engines/reference/pair_sums.hpp"
 #include "engines/reference/resize_with_room.hpp"
 #include "engines/reference/rigid_neighbours.hpp"
 #include "engines/reference/thread_split.hpp"
@@ -57,20 +60,6 @@ public:
     World take_world() { return std::move(world_); }
 
 private:
-    // What the law gave a pair whose discs belong to two threads, kept by the
-    // thread of its second disc until both discs add it. The dashpots that
-    // acted are coded: bits 0-1 the normal one (0 none, 1 eta_n, 2 eta_t), bit
-    // 2 the tangential one (eta_s); kApart marks a pair apart and unbonded,
-    // which adds nothing.
-    struct PairResults {
-        static constexpr std::uint8_t kApart = 0xff;
-        std::vector<double> fn_N, fs_N, nx, ny;  // scalar forces; contact normal, i towards j
-        std::vector<std::uint8_t> dashpots;
-        void resize(std::size_t n) {
-            for (auto* v : {&fn_N, &fs_N, &nx, &ny}) resize_with_room(*v, n);
-            resize_with_room(dashpots, n);
-        }
-    };
     // A disc's contact with a tool this step, summed into the tool's load in disc order.
     struct ToolShare {
         ToolReaction reaction;
@@ -83,12 +72,11 @@ private:
     struct ThreadTally;
     template <class FirstOf>
     void sweep(std::size_t thread, std::size_t team, const FirstOf& first_of, ThreadTally& tally);
-    void add_block_pairs(std::size_t block, std::size_t block_end, std::size_t end, const PairBlock& results,
-                         OpenSums& sums, ThreadTally& tally);
-    void keep_pair(std::size_t p, ThreadTally& tally);
-    void add_kept_pair(LoadSum& sum, std::int32_t pair_and_side, double r_m) const;
+    void tally_block_pairs(std::size_t block_pair, std::size_t end_pair, const PairBlock& results,
+                           ThreadTally& tally) const;
+    void keep_pair(std::size_t p, PairRing& ring, ThreadTally& tally);
     void add_rigid_loads(std::size_t k, LoadSum& sum);
-    double move_discs(std::size_t first, std::size_t end, const OpenSums& sums);
+    double move_discs(std::size_t first, std::size_t end, const BlockLoads& loads);
     void record_failures();
     void sum_tool_loads();
     void link_bonds_to_pairs();
@@ -108,10 +96,12 @@ private:
     // the last step's sweep (discs move only in step()); negative before the
     // first step, when the list scans the discs itself.
     double worst_move_sq_m2_ = -1.0;
+    PairIncidence incidence_;  // each disc's pairs in its sum's order
     RigidNeighbours rigid_;
-    PairResults results_;          // only pairs whose discs belong to two threads
+    // The forces of the pairs whose discs belong to two threads (indexed by
+    // pair), from the thread of the second disc, for the thread of the first.
+    PairForces kept_;
     std::vector<Box> tool_boxes_;  // each tool's bounding box this step
-    double normal_dashpot_Ns_per_m_[3] = {}, tangential_dashpot_Ns_per_m_[2] = {};
     std::vector<std::vector<ToolShare>> tool_shares_;
     // Per thread: the failures found this step (recorded once the pair loop
     // ends) and the touching pairs counted.
@@ -137,9 +127,11 @@ private:
     std::uint64_t step_serial_ = 0;
     ThreadSplit split_;
     std::vector<double> busy_s_;
-    std::vector<PairBlock> pair_blocks_;  // one per thread
-    std::vector<OpenSums> open_sums_;     // one per thread
-    std::vector<DiscRecords> disc_records_;  // one per thread
+    // One of each per thread.
+    std::vector<PairBlock> pair_blocks_;
+    std::vector<PairRing> pair_rings_;
+    std::vector<BlockLoads> block_loads_;
+    std::vector<DiscRecords> disc_records_;
     std::vector<std::int32_t> pair_intact_;  // 1 while listed pair p's bond holds
     // Tangential spring history of disc-wall and disc-tool contacts, [surface][disc].
     std::vector<std::vector<double>> wall_es_, tool_es_;

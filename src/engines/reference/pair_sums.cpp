@@ -1,0 +1,157 @@
+#include "engines/reference/pair_sums.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include "engines/reference/transpose8.hpp"  // immintrin.h, its GCC warnings silenced
+#define SOILBIN_PAIR_SUMS_AVX512 1
+#endif
+
+namespace soilbin::reference {
+
+LoadSum BlockLoads::get(std::size_t k) const {
+    const std::size_t s = k - base;
+    LoadSum sum;
+    sum.fx_N = fx_N[s], sum.fy_N = fy_N[s], sum.torque_Nm = torque_Nm[s];
+    sum.damping = {xx[s], xy[s], yy[s], xw[s], yw[s], ww[s]};
+    return sum;
+}
+
+void BlockLoads::set(std::size_t k, const LoadSum& sum) {
+    const std::size_t s = k - base;
+    fx_N[s] = sum.fx_N, fy_N[s] = sum.fy_N, torque_Nm[s] = sum.torque_Nm;
+    const bonds::DampingMatrix& m = sum.damping;
+    xx[s] = m.xx, xy[s] = m.xy, yy[s] = m.yy, xw[s] = m.xw, yw[s] = m.yw, ww[s] = m.ww;
+}
+
+void open_block_loads(const Discs& d, std::size_t first, std::size_t end, double gravity_m_per_s2,
+                      double global_damping_per_s, BlockLoads& loads) {
+    loads.base = first - first % PairIncidence::kLanes;
+    for (std::size_t k = first; k < end; ++k) {
+        LoadSum sum;
+        add_body_load(sum, d.m_kg[k], d.inertia_kgm2[k], d.velocity(k), d.w_rad_per_s[k], gravity_m_per_s2,
+                      global_damping_per_s);
+        loads.set(k, sum);
+    }
+}
+
+namespace {
+
+constexpr std::size_t kLanes = PairIncidence::kLanes;
+
+// Disc k's pairs, one after the other: add_pair_load's terms for its side of each.
+template <bool Implicit>
+void add_disc_pairs(const PairIncidence& incidence, const PairRing& ring, double r, std::size_t k, BlockLoads& loads) {
+    LoadSum sum = loads.get(k);
+    bonds::DampingMatrix& m = sum.damping;
+    const std::int32_t* entry = incidence.entries(k / kLanes) + k % kLanes;
+    for (std::size_t t = 0, rows = incidence.rows(k / kLanes); t < rows; ++t) {
+        const std::int32_t e = entry[t * kLanes];
+        const double* f = ring[static_cast<std::size_t>(e >> 1)].field;
+        const bool second = e & 1;
+        const double nx = f[kNx], ny = f[kNy], fn = f[kFn], fs = f[kFs];
+        const double tx = -ny, ty = nx;  // perp(n)
+        const double fx = fs * tx - fn * nx, fy = fs * ty - fn * ny;  // bonds::pair_load's force on i
+        sum.fx_N += second ? -fx : fx;
+        sum.fy_N += second ? -fy : fy;
+        sum.torque_Nm += r * fs;
+        if (!Implicit) continue;
+        const double cn = f[kCn], cs = f[kCs];
+        const double cnx = cn * nx, cny = cn * ny, ctx = cs * tx, cty = cs * ty;
+        const double lever = second ? -r : r;
+        m.xx += cnx * nx, m.xy += cnx * ny, m.yy += cny * ny;
+        m.xx += ctx * tx, m.xy += ctx * ty, m.yy += cty * ty;
+        m.xw += ctx * lever, m.yw += cty * lever, m.ww += cs * lever * lever;
+    }
+    loads.set(k, sum);
+}
+
+#if defined(SOILBIN_PAIR_SUMS_AVX512)
+inline __m512d flip_sign(__m512d a, __mmask8 where) {
+    const __m512i sign = _mm512_set1_epi64(static_cast<long long>(0x8000000000000000ull));
+    const __m512i bits = _mm512_castpd_si512(a);
+    return _mm512_castsi512_pd(_mm512_mask_xor_epi64(bits, where, bits, sign));
+}
+
+// Group g's discs in `lanes` at once: add_disc_pairs lane by lane.
+template <bool Implicit>
+void add_group_pairs(const PairIncidence& incidence, const PairRing& ring, const double* r_m, std::size_t g,
+                     __mmask8 lanes, BlockLoads& loads) {
+    const std::size_t o = g * kLanes - loads.base;
+    const __m512d r = _mm512_maskz_loadu_pd(lanes, r_m + g * kLanes);
+    __m512d fx = _mm512_load_pd(loads.fx_N + o), fy = _mm512_load_pd(loads.fy_N + o);
+    __m512d torque = _mm512_load_pd(loads.torque_Nm + o);
+    __m512d xx = _mm512_load_pd(loads.xx + o), xy = _mm512_load_pd(loads.xy + o), yy = _mm512_load_pd(loads.yy + o);
+    __m512d xw = _mm512_load_pd(loads.xw + o), yw = _mm512_load_pd(loads.yw + o), ww = _mm512_load_pd(loads.ww + o);
+    const std::int32_t* entry = incidence.entries(g);
+    const __m256i one = _mm256_set1_epi32(1);
+    // Lanes outside the block read the slot that stays zero.
+    const __m256i no_pair = _mm256_set1_epi32(static_cast<std::int32_t>(ring.size() << 1));
+    for (std::size_t t = 0, rows = incidence.rows(g); t < rows; ++t) {
+        const __m256i e = _mm256_mask_mov_epi32(
+            no_pair, lanes, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(entry + t * kLanes)));
+        const __mmask8 second = _mm256_test_epi32_mask(e, one);
+        alignas(32) std::int32_t s[kLanes];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(s), _mm256_srai_epi32(e, 1));
+        __m512d in[8], f[8];
+        for (std::size_t l = 0; l < kLanes; ++l) in[l] = _mm512_load_pd(ring[static_cast<std::size_t>(s[l])].field);
+        transpose8(in, f);
+        const __m512d nx = f[kNx], ny = f[kNy], fn = f[kFn], fs = f[kFs];
+        const __m512d tx = flip_sign(ny, 0xff), ty = nx;
+        const __m512d fxi = _mm512_sub_pd(_mm512_mul_pd(fs, tx), _mm512_mul_pd(fn, nx));
+        const __m512d fyi = _mm512_sub_pd(_mm512_mul_pd(fs, ty), _mm512_mul_pd(fn, ny));
+        fx = _mm512_add_pd(fx, flip_sign(fxi, second));
+        fy = _mm512_add_pd(fy, flip_sign(fyi, second));
+        torque = _mm512_add_pd(torque, _mm512_mul_pd(r, fs));
+        if (!Implicit) continue;
+        const __m512d cn = f[kCn], cs = f[kCs];
+        const __m512d cnx = _mm512_mul_pd(cn, nx), cny = _mm512_mul_pd(cn, ny);
+        const __m512d ctx = _mm512_mul_pd(cs, tx), cty = _mm512_mul_pd(cs, ty);
+        const __m512d lever = flip_sign(r, second);
+        xx = _mm512_add_pd(xx, _mm512_mul_pd(cnx, nx));
+        xy = _mm512_add_pd(xy, _mm512_mul_pd(cnx, ny));
+        yy = _mm512_add_pd(yy, _mm512_mul_pd(cny, ny));
+        xx = _mm512_add_pd(xx, _mm512_mul_pd(ctx, tx));
+        xy = _mm512_add_pd(xy, _mm512_mul_pd(ctx, ty));
+        yy = _mm512_add_pd(yy, _mm512_mul_pd(cty, ty));
+        xw = _mm512_add_pd(xw, _mm512_mul_pd(ctx, lever));
+        yw = _mm512_add_pd(yw, _mm512_mul_pd(cty, lever));
+        ww = _mm512_add_pd(ww, _mm512_mul_pd(_mm512_mul_pd(cs, lever), lever));
+    }
+    _mm512_mask_storeu_pd(loads.fx_N + o, lanes, fx);
+    _mm512_mask_storeu_pd(loads.fy_N + o, lanes, fy);
+    _mm512_mask_storeu_pd(loads.torque_Nm + o, lanes, torque);
+    if (!Implicit) return;
+    _mm512_mask_storeu_pd(loads.xx + o, lanes, xx);
+    _mm512_mask_storeu_pd(loads.xy + o, lanes, xy);
+    _mm512_mask_storeu_pd(loads.yy + o, lanes, yy);
+    _mm512_mask_storeu_pd(loads.xw + o, lanes, xw);
+    _mm512_mask_storeu_pd(loads.yw + o, lanes, yw);
+    _mm512_mask_storeu_pd(loads.ww + o, lanes, ww);
+}
+#endif
+
+template <bool Implicit>
+void add_pair_sums(const PairIncidence& incidence, const PairRing& ring, const double* r_m, std::size_t first,
+                   std::size_t end, BlockLoads& loads) {
+#if defined(SOILBIN_PAIR_SUMS_AVX512)
+    for (std::size_t g = first / kLanes; g * kLanes < end; ++g) {
+        const std::size_t lo = std::max(first, g * kLanes), hi = std::min(end, (g + 1) * kLanes);
+        const auto lanes = static_cast<__mmask8>(((1u << (hi - lo)) - 1) << (lo - g * kLanes));
+        add_group_pairs<Implicit>(incidence, ring, r_m, g, lanes, loads);
+    }
+#else
+    for (std::size_t k = first; k < end; ++k) add_disc_pairs<Implicit>(incidence, ring, r_m[k], k, loads);
+#endif
+}
+
+}  // namespace
+
+void add_pair_sums(const PairIncidence& incidence, const PairRing& ring, const double* r_m, std::size_t first,
+                   std::size_t end, bool implicit, BlockLoads& loads) {
+    if (implicit) add_pair_sums<true>(incidence, ring, r_m, first, end, loads);
+    else add_pair_sums<false>(incidence, ring, r_m, first, end, loads);
+}
+
+}  // namespace soilbin::reference

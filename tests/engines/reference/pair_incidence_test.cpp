@@ -1,0 +1,72 @@
+// Each disc sums its own pairs, in the order PairIncidence lays them out
+// (engines/reference/pair_incidence.hpp). That order must be the plain serial
+// loop's: the pairs with lower discs by the lower disc, then the disc's own by
+// the other disc; every listed pair must appear once for each of its discs,
+// on the right side; padding must name the ring's zero slot; and the ring must
+// hold every pair a block's discs reach.
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <utility>
+
+#include "engines/reference/pair_incidence.hpp"
+
+using namespace soilbin;
+using namespace soilbin::reference;
+
+namespace {
+Discs scattered_discs(int n, std::uint64_t seed) {
+    Discs d;
+    std::uint64_t state = seed;
+    auto uniform = [&state] {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        return static_cast<double>(state >> 11) * 0x1.0p-53;
+    };
+    for (int k = 0; k < n; ++k) d.add({0.2 * uniform(), 0.1 * uniform()}, uniform() < 0.5 ? 0.004 : 0.0035, 0.02, 0);
+    return d;
+}
+}  // namespace
+
+TEST_CASE("each disc's pairs are laid out in its sum's order, on the right side, padded with the zero slot",
+          "[reference]") {
+    const Discs d = scattered_discs(501, 3);  // not a whole number of groups
+    NeighbourList list(0.0035);
+    list.update(d, true);
+    const std::size_t block = 64;
+    PairIncidence incidence;
+    incidence.rebuild(list, d.size(), block);
+
+    const std::size_t ring = incidence.ring_size();
+    REQUIRE((ring & (ring - 1)) == 0);
+    // Every pair whose first disc is in a block, or up to max_span discs before it, fits the ring at once.
+    for (std::size_t b = 0; b < d.size(); b += block) {
+        const std::size_t lo = b > list.max_span() ? b - list.max_span() : 0;
+        CHECK(list.first_pair(std::min(d.size(), b + block)) - list.first_pair(lo) <= ring);
+    }
+
+    // What each disc's entries must be: its pairs with lower discs, then its own, as slot << 1 | second.
+    std::map<std::size_t, std::vector<std::int32_t>> expected;
+    const auto slot = [&](std::size_t p) { return static_cast<std::int32_t>(p % ring); };
+    for (std::size_t k = 0; k < d.size(); ++k)
+        for (std::size_t p = 0; p < list.pairs().size(); ++p)
+            if (static_cast<std::size_t>(list.pairs()[p].j) == k) expected[k].push_back(slot(p) << 1 | 1);
+    for (std::size_t k = 0; k < d.size(); ++k)
+        for (std::size_t p = list.first_pair(k); p < list.first_pair(k + 1); ++p) expected[k].push_back(slot(p) << 1);
+
+    REQUIRE(incidence.groups() == (d.size() + 7) / 8);
+    std::size_t listed = 0;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+        INFO("disc " << k);
+        const std::size_t g = k / PairIncidence::kLanes, lane = k % PairIncidence::kLanes;
+        std::vector<std::int32_t> got;
+        for (std::size_t t = 0; t < incidence.rows(g); ++t) {
+            const std::int32_t e = incidence.entries(g)[t * PairIncidence::kLanes + lane];
+            if (e == static_cast<std::int32_t>(ring << 1)) continue;  // padding
+            REQUIRE(got.size() == t);  // padding only after the disc's pairs
+            got.push_back(e);
+        }
+        CHECK(got == expected[k]);
+        listed += got.size();
+    }
+    CHECK(listed == 2 * list.pairs().size());
+}
