@@ -13,15 +13,17 @@
 #include <cstddef>
 #include <vector>
 
+#include "engines/reference/resize_with_room.hpp"
+
 namespace soilbin::reference {
 
 struct PairForces {
     std::vector<double> nx, ny;                    // contact normal, i towards j
     std::vector<double> fn_N, fs_N;                // as bonds::PairForce
     std::vector<double> cn_Ns_per_m, cs_Ns_per_m;  // the dashpots that acted
-    // Room for n pairs; new entries are zero.
+    // Room for n pairs (written before they are read).
     void resize(std::size_t n) {
-        for (auto* v : {&nx, &ny, &fn_N, &fs_N, &cn_Ns_per_m, &cs_Ns_per_m}) v->resize(n, 0.0);
+        for (auto* v : {&nx, &ny, &fn_N, &fs_N, &cn_Ns_per_m, &cs_Ns_per_m}) resize_with_room(*v, n);
     }
 };
 

@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <bit>
 
+#include <omp.h>
+
+#include "engines/reference/resize_with_room.hpp"
+
 namespace soilbin::reference {
 
 void PairIncidence::rebuild(const NeighbourList& list, std::size_t discs, std::size_t block) {
     const std::size_t n = discs, span = list.max_span();
     const std::size_t* first_pair = list.first_pairs();
     const std::int32_t* second = list.second_discs();
-    const std::size_t pairs = first_pair[n];
 
     // The ring holds every pair a block's discs take: those of its own discs,
     // and those reaching them from up to max_span discs before.
@@ -19,30 +22,52 @@ void PairIncidence::rebuild(const NeighbourList& list, std::size_t discs, std::s
     ring_size_ = std::bit_ceil(window);
     const auto slot = [mask = ring_size_ - 1](std::size_t p) { return static_cast<std::int32_t>(p & mask); };
 
-    lower_.assign(n, 0);
-    for (std::size_t p = 0; p < pairs; ++p) ++lower_[static_cast<std::size_t>(second[p])];
     const std::size_t groups = (n + kLanes - 1) / kLanes;
-    group_start_.assign(groups + 1, 0);
-    for (std::size_t g = 0; g < groups; ++g) {
-        std::size_t rows = 0;
-        for (std::size_t k = g * kLanes; k < std::min(n, (g + 1) * kLanes); ++k)
-            rows = std::max(rows, static_cast<std::size_t>(lower_[k]) + first_pair[k + 1] - first_pair[k]);
-        group_start_[g + 1] = group_start_[g] + rows * kLanes;
+    lower_.resize(n);
+    filled_.resize(n);
+    group_start_.resize(groups + 1);
+    group_start_[0] = 0;
+    const auto no_pair = static_cast<std::int32_t>(ring_size_ << 1);  // the zero slot
+#pragma omp parallel
+    {
+        // Each thread lays out a range of groups; the pairs reaching its discs
+        // from lower ones start at most max_span discs before its first.
+        const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+        const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t g0 = groups * thread / threads, g1 = groups * (thread + 1) / threads;
+        const std::size_t k0 = g0 * kLanes, k1 = std::min(n, g1 * kLanes);
+        const std::size_t p0 = first_pair[k0 > span ? k0 - span : 0], p1 = first_pair[k1];
+        const auto mine = [&](std::size_t j) { return j >= k0 && j < k1; };
+        std::fill(lower_.begin() + k0, lower_.begin() + k1, 0);
+        for (std::size_t p = p0; p < p1; ++p)
+            if (const auto j = static_cast<std::size_t>(second[p]); mine(j)) ++lower_[j];
+        for (std::size_t g = g0; g < g1; ++g) {
+            std::size_t rows = 0;
+            for (std::size_t k = g * kLanes; k < std::min(n, (g + 1) * kLanes); ++k)
+                rows = std::max(rows, static_cast<std::size_t>(lower_[k]) + first_pair[k + 1] - first_pair[k]);
+            group_start_[g + 1] = rows * kLanes;
+        }
+#pragma omp barrier
+#pragma omp single
+        {
+            for (std::size_t g = 0; g < groups; ++g) group_start_[g + 1] += group_start_[g];
+            resize_with_room(entries_, group_start_[groups]);
+        }
+        std::fill(entries_.begin() + static_cast<std::ptrdiff_t>(group_start_[g0]),
+                  entries_.begin() + static_cast<std::ptrdiff_t>(group_start_[g1]), no_pair);
+        const auto entry = [&](std::size_t k, std::size_t t) -> std::int32_t& {
+            return entries_[group_start_[k / kLanes] + t * kLanes + k % kLanes];
+        };
+        // Pairs with a lower disc: the list is sorted by that disc, so each
+        // second disc meets them in its sum's order.
+        std::fill(filled_.begin() + k0, filled_.begin() + k1, 0);
+        for (std::size_t p = p0; p < p1; ++p)
+            if (const auto j = static_cast<std::size_t>(second[p]); mine(j))
+                entry(j, static_cast<std::size_t>(filled_[j]++)) = slot(p) << 1 | 1;
+        for (std::size_t k = k0; k < k1; ++k)
+            for (std::size_t p = first_pair[k]; p < first_pair[k + 1]; ++p)
+                entry(k, static_cast<std::size_t>(lower_[k]) + (p - first_pair[k])) = slot(p) << 1;
     }
-    entries_.assign(group_start_[groups], static_cast<std::int32_t>(ring_size_ << 1));  // the zero slot
-    const auto entry = [&](std::size_t k, std::size_t t) -> std::int32_t& {
-        return entries_[group_start_[k / kLanes] + t * kLanes + k % kLanes];
-    };
-    // Pairs with a lower disc: the list is sorted by that disc, so each second
-    // disc meets them in its sum's order.
-    filled_.assign(n, 0);
-    for (std::size_t p = 0; p < pairs; ++p) {
-        const auto j = static_cast<std::size_t>(second[p]);
-        entry(j, static_cast<std::size_t>(filled_[j]++)) = slot(p) << 1 | 1;
-    }
-    for (std::size_t k = 0; k < n; ++k)
-        for (std::size_t p = first_pair[k]; p < first_pair[k + 1]; ++p)
-            entry(k, static_cast<std::size_t>(lower_[k]) + (p - first_pair[k])) = slot(p) << 1;
 }
 
 }  // namespace soilbin::reference
