@@ -35,16 +35,14 @@ namespace {
 // their discs' fields in the block's rows, into the block's forces (then the
 // ring's records) and its entries from `at` on.
 template <bool ReachesPast>
-void evaluate_tile(const bonds::LawParams& law, double dt_s, const std::int32_t* intact, NeighbourList& list,
-                   std::size_t first_pair, std::size_t m, std::size_t end_disc, const PairForces* kept,
-                   PairBlock& block, std::size_t at) {
+void evaluate_tile(const bonds::LawParams& law, double dt_s, NeighbourList& list, std::size_t first_pair,
+                   std::size_t m, const PairForces* kept, PairBlock& block, std::size_t at) {
     const double *xi = block.rows_i[kX], *yi = block.rows_i[kY], *vxi = block.rows_i[kVx];
     const double *vyi = block.rows_i[kVy], *wi = block.rows_i[kW], *ri = block.rows_i[kR];
     const double *xj = block.rows_j[kX], *yj = block.rows_j[kY], *vxj = block.rows_j[kVx];
     const double *vyj = block.rows_j[kVy], *wj = block.rows_j[kW], *rj = block.rows_j[kR];
-    const std::int32_t* second = list.second_discs() + first_pair;
+    const std::int64_t *intact = block.bonded, *reaches = block.reaches_past_end;
     double* es = list.springs_N().data() + first_pair;
-    intact += first_pair;
     double *nx = block.forces[kNx], *ny = block.forces[kNy], *fn = block.forces[kFn], *fs = block.forces[kFs];
     double *cn = block.forces[kCn], *cs = block.forces[kCs];
     // Only read where ReachesPast: the forces of the pairs evaluated by the thread of their second disc.
@@ -54,10 +52,10 @@ void evaluate_tile(const bonds::LawParams& law, double dt_s, const std::int32_t*
         kfn = kept->fn_N.data() + first_pair, kfs = kept->fs_N.data() + first_pair;
         kcn = kept->cn_Ns_per_m.data() + first_pair, kcs = kept->cs_Ns_per_m.data() + first_pair;
     }
-    std::int32_t *failed = block.failed.data() + at, *touching = block.touching.data() + at;
+    std::int64_t *failed = block.failed.data() + at, *touching = block.touching.data() + at;
 #pragma omp simd
     for (std::size_t q = 0; q < m; ++q) {
-        const bool reaches_past_end = ReachesPast && static_cast<std::size_t>(second[q]) >= end_disc;
+        const bool reaches_past_end = ReachesPast && reaches[q] != 0;
         const double dx = xj[q] - xi[q], dy = yj[q] - yi[q];
         const double dist_sq = dx * dx + dy * dy;
         const bonds::DiscPairKinematics k =
@@ -108,6 +106,10 @@ void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRec
         m = std::min({PairBlock::kTile, n - tile0, ring.size() - ring.slot(first_pair + tile0)});
         const std::int32_t* first = list.first_discs() + first_pair + tile0;
         const std::int32_t* second = list.second_discs() + first_pair + tile0;
+        for (std::size_t q = 0; q < m; ++q) {
+            block.bonded[q] = intact[first_pair + tile0 + q];
+            block.reaches_past_end[q] = static_cast<std::size_t>(second[q]) >= end_disc;
+        }
         // The tile's discs, eight pairs at a time (the last eight padded with the tile's first pair).
         for (std::size_t q0 = 0; q0 < m; q0 += 8) {
             std::int32_t i8[8], j8[8];
@@ -120,8 +122,8 @@ void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRec
             load_disc_rows(records, i8, block.rows_i, q0);
             load_disc_rows(records, j8, block.rows_j, q0);
         }
-        if (kept) evaluate_tile<true>(law, dt_s, intact, list, first_pair + tile0, m, end_disc, kept, block, tile0);
-        else evaluate_tile<false>(law, dt_s, intact, list, first_pair + tile0, m, end_disc, kept, block, tile0);
+        if (kept) evaluate_tile<true>(law, dt_s, list, first_pair + tile0, m, kept, block, tile0);
+        else evaluate_tile<false>(law, dt_s, list, first_pair + tile0, m, kept, block, tile0);
         store_pair_records(block, m, ring, ring.slot(first_pair + tile0));
     }
 }

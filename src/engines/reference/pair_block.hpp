@@ -21,12 +21,15 @@ namespace soilbin::reference {
 // besides the forces (which go to the thread's PairRing): entry q is pair
 // first + q.
 struct PairBlock {
-    std::vector<std::int32_t> failed;    // a bonds::FailureMode, on the step the bond breaks
-    std::vector<std::int32_t> touching;  // 1 where the discs overlap (and the pair is this thread's)
+    // As wide as a double, so that the law's loop keeps eight pairs to a vector.
+    std::vector<std::int64_t> failed;    // a bonds::FailureMode, on the step the bond breaks
+    std::vector<std::int64_t> touching;  // 1 where the discs overlap (and the pair is this thread's)
     // The discs of kTile pairs at a time, field by field (disc_records.hpp): i's and j's.
     static constexpr std::size_t kTile = 64;
     alignas(64) double rows_i[kDiscFields][kTile];
     alignas(64) double rows_j[kDiscFields][kTile];
+    // The tile's pairs: 1 where the bond holds; 1 where the pair reaches past the thread's discs.
+    alignas(64) std::int64_t bonded[kTile], reaches_past_end[kTile];
     // The tile's forces, field by field, before they go into the ring's records.
     alignas(64) double forces[kPairFields][kTile];
 

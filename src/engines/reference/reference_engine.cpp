@@ -229,14 +229,14 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
 // The touching pairs and the failures of the block's pairs [block_pair, end_pair).
 void ReferenceEngine::tally_block_pairs(std::size_t block_pair, std::size_t end_pair, const PairBlock& results,
                                         ThreadTally& tally) const {
-    const std::int32_t *touching = results.touching.data(), *failed = results.failed.data();
-    const auto n = static_cast<std::int32_t>(end_pair - block_pair);
-    std::int32_t touches = 0;
-    for (std::int32_t q = 0; q < n; ++q) touches += touching[q];
+    const std::int64_t *touching = results.touching.data(), *failed = results.failed.data();
+    const std::size_t n = end_pair - block_pair;
+    std::int64_t touches = 0;
+    for (std::size_t q = 0; q < n; ++q) touches += touching[q];
     tally.touching_pairs += static_cast<std::size_t>(touches);
-    for (std::int32_t q = 0; q < n; ++q)
+    for (std::size_t q = 0; q < n; ++q)
         if (failed[q])
-            tally.failures.push_back({block_pair + static_cast<std::size_t>(q), list_.pairs()[block_pair + q].bond,
+            tally.failures.push_back({block_pair + q, list_.pairs()[block_pair + q].bond,
                                       static_cast<bonds::FailureMode>(failed[q])});
 }
 
@@ -331,12 +331,15 @@ double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const Blo
     const double *x0 = list_.x_at_build() + first, *y0 = list_.y_at_build() + first;
     const double dt = dt_s_;
     double worst_sq = 0.0;
+    // The held flags widened first: bytes in the loop below would make GCC run it 64 discs at a time, and spill.
+    alignas(64) std::int64_t held_flag[kMoveBlock];
+    for (std::size_t b = 0; b < n; ++b) held_flag[b] = prescribed[b];
 #pragma omp simd reduction(max : worst_sq)
     for (std::size_t b = 0; b < n; ++b) {
         const bonds::DampingMatrix damping{xx[b], xy[b], yy[b], xw[b], yw[b], ww[b]};
         const bonds::VelocityIncrement du =
             bonds::implicit_increment(m[b], inertia[b], damping, fx[b], fy[b], torque[b], dt);
-        const bool held = prescribed[b] != 0;  // keeps its velocity
+        const bool held = held_flag[b] != 0;  // keeps its velocity
         vx[b] = held ? vx[b] : vx[b] + du.dvx_m_per_s;
         vy[b] = held ? vy[b] : vy[b] + du.dvy_m_per_s;
         w[b] = held ? w[b] : w[b] + du.dw_rad_per_s;

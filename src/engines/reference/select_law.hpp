@@ -15,7 +15,7 @@ struct SelectedForce {
     double fn_N, fs_N;               // as bonds::PairForce
     double cn_Ns_per_m, cs_Ns_per_m;  // the dashpots that acted
     double es_N;                     // the tangential spring after the step
-    std::int32_t failed;             // a bonds::FailureMode
+    std::int64_t failed;             // a bonds::FailureMode (as wide as a double, so that loops of doubles keep eight lanes)
 };
 
 // bonds::pair_force for a pair with kinematics (delta_m, sum_radii_m,
@@ -43,11 +43,11 @@ inline SelectedForce select_pair_force(const bonds::LawParams& p, double delta_m
 
     // Each output: the bonded case, else the unbonded one.
     SelectedForce f;
-    f.failed = intact ? static_cast<std::int32_t>(tensile) * static_cast<std::int32_t>(bonds::FailureMode::tensile) +
-                            static_cast<std::int32_t>(shear_compression) *
-                                static_cast<std::int32_t>(bonds::FailureMode::shear_compression) +
-                            static_cast<std::int32_t>(shear_tension) *
-                                static_cast<std::int32_t>(bonds::FailureMode::shear_tension)
+    f.failed = intact ? static_cast<std::int64_t>(tensile) * static_cast<std::int64_t>(bonds::FailureMode::tensile) +
+                            static_cast<std::int64_t>(shear_compression) *
+                                static_cast<std::int64_t>(bonds::FailureMode::shear_compression) +
+                            static_cast<std::int64_t>(shear_tension) *
+                                static_cast<std::int64_t>(bonds::FailureMode::shear_tension)
                       : 0;
     const double fn_bonded = compressed ? fn_compression : fn_tension;
     const double cn_bonded = compressed ? p.eta_n_Ns_per_m : p.eta_t_Ns_per_m;

@@ -54,7 +54,7 @@ TEST_CASE("the branch-free law gives the readable law's numbers in every case", 
                         CHECK(same_bits(got.cn_Ns_per_m, want.cn_Ns_per_m));
                         CHECK(same_bits(got.cs_Ns_per_m, want.cs_Ns_per_m));
                         CHECK(same_bits(got.es_N, es));
-                        CHECK(got.failed == static_cast<std::int32_t>(want.failed));
+                        CHECK(got.failed == static_cast<std::int64_t>(want.failed));
                         ++cases;
                         ++failures_seen[static_cast<int>(want.failed)];
                         if (!bonded && delta > 0.0 && want.cs_Ns_per_m == 0.0) ++sliding_seen;
