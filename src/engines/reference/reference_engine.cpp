@@ -340,13 +340,15 @@ double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const Blo
         const bonds::VelocityIncrement du =
             bonds::implicit_increment(m[b], inertia[b], damping, fx[b], fy[b], torque[b], dt);
         const bool held = held_flag[b] != 0;  // keeps its velocity
-        vx[b] = held ? vx[b] : vx[b] + du.dvx_m_per_s;
-        vy[b] = held ? vy[b] : vy[b] + du.dvy_m_per_s;
-        w[b] = held ? w[b] : w[b] + du.dw_rad_per_s;
-        x[b] += dt * vx[b];
-        y[b] += dt * vy[b];
-        angle[b] += dt * w[b];
-        const double mx = x[b] - x0[b], my = y[b] - y0[b];
+        // The new velocities and places from registers: reading them back from their (masked) stores stalls.
+        const double vx_b = held ? vx[b] : vx[b] + du.dvx_m_per_s;
+        const double vy_b = held ? vy[b] : vy[b] + du.dvy_m_per_s;
+        const double w_b = held ? w[b] : w[b] + du.dw_rad_per_s;
+        const double x_b = x[b] + dt * vx_b, y_b = y[b] + dt * vy_b;
+        vx[b] = vx_b, vy[b] = vy_b, w[b] = w_b;
+        x[b] = x_b, y[b] = y_b;
+        angle[b] += dt * w_b;
+        const double mx = x_b - x0[b], my = y_b - y0[b];
         worst_sq = std::max(worst_sq, mx * mx + my * my);
     }
     return worst_sq;
