@@ -11,8 +11,7 @@
 namespace soilbin::reference {
 
 void PairBlock::reserve(std::size_t n) {
-    if (failed.size() >= n) return;
-    for (auto* v : {&failed, &touching}) v->resize(n);
+    if (failed.size() < n) failed.resize(n);
 }
 
 namespace {
@@ -52,8 +51,9 @@ void evaluate_tile(const bonds::LawParams& law, double dt_s, NeighbourList& list
         kfn = kept->fn_N.data() + first_pair, kfs = kept->fs_N.data() + first_pair;
         kcn = kept->cn_Ns_per_m.data() + first_pair, kcs = kept->cs_Ns_per_m.data() + first_pair;
     }
-    std::int64_t *failed = block.failed.data() + at, *touching = block.touching.data() + at;
-#pragma omp simd
+    std::int64_t* failed = block.failed.data() + at;
+    std::int64_t touching = 0, any_failed = 0;
+#pragma omp simd reduction(+ : touching) reduction(| : any_failed)
     for (std::size_t q = 0; q < m; ++q) {
         const bool reaches_past_end = ReachesPast && reaches[q] != 0;
         const double dx = xj[q] - xi[q], dy = yj[q] - yi[q];
@@ -74,8 +74,11 @@ void evaluate_tile(const bonds::LawParams& law, double dt_s, NeighbourList& list
         cs[q] = reaches_past_end ? kcs[q] : adds ? f.cs_Ns_per_m : 0.0;
         es[q] = reaches_past_end ? es[q] : adds ? f.es_N : 0.0;
         failed[q] = reaches_past_end ? 0 : f.failed;
-        touching[q] = !reaches_past_end & adds & (k.kin.delta_m > 0.0);
+        any_failed |= failed[q];
+        touching += !reaches_past_end & adds & (k.kin.delta_m > 0.0);
     }
+    block.touching_pairs += touching;
+    block.any_failed |= any_failed != 0;
 }
 
 // The tile's m pairs' forces into the ring's records from `slot` on (no wrap within).
@@ -101,6 +104,8 @@ void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRec
                          PairBlock& block) {
     const std::size_t n = end_pair - first_pair;
     block.reserve(n);
+    block.touching_pairs = 0;
+    block.any_failed = false;
     for (std::size_t tile0 = 0, m = 0; tile0 < n; tile0 += m) {
         // A tile ends where the ring wraps round.
         m = std::min({PairBlock::kTile, n - tile0, ring.size() - ring.slot(first_pair + tile0)});

@@ -22,8 +22,9 @@ namespace soilbin::reference {
 // first + q.
 struct PairBlock {
     // As wide as a double, so that the law's loop keeps eight pairs to a vector.
-    std::vector<std::int64_t> failed;    // a bonds::FailureMode, on the step the bond breaks
-    std::vector<std::int64_t> touching;  // 1 where the discs overlap (and the pair is this thread's)
+    std::vector<std::int64_t> failed;  // a bonds::FailureMode, on the step the bond breaks
+    std::int64_t touching_pairs = 0;    // the block's pairs whose discs overlap (this thread's pairs)
+    bool any_failed = false;
     // The discs of kTile pairs at a time, field by field (disc_records.hpp): i's and j's.
     static constexpr std::size_t kTile = 64;
     alignas(64) double rows_i[kDiscFields][kTile];

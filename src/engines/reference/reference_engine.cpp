@@ -229,12 +229,10 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
 // The touching pairs and the failures of the block's pairs [block_pair, end_pair).
 void ReferenceEngine::tally_block_pairs(std::size_t block_pair, std::size_t end_pair, const PairBlock& results,
                                         ThreadTally& tally) const {
-    const std::int64_t *touching = results.touching.data(), *failed = results.failed.data();
-    const std::size_t n = end_pair - block_pair;
-    std::int64_t touches = 0;
-    for (std::size_t q = 0; q < n; ++q) touches += touching[q];
-    tally.touching_pairs += static_cast<std::size_t>(touches);
-    for (std::size_t q = 0; q < n; ++q)
+    tally.touching_pairs += static_cast<std::size_t>(results.touching_pairs);
+    if (!results.any_failed) return;
+    const std::int64_t* failed = results.failed.data();
+    for (std::size_t q = 0; q < end_pair - block_pair; ++q)
         if (failed[q])
             tally.failures.push_back({block_pair + q, list_.pairs()[block_pair + q].bond,
                                       static_cast<bonds::FailureMode>(failed[q])});
