@@ -5,6 +5,10 @@
 
 #include <omp.h>
 
+#if defined(__AVX512F__)
+#include "engines/reference/transpose8.hpp"  // immintrin.h, its GCC warnings silenced
+#endif
+
 #include "engines/reference/resize_with_room.hpp"
 
 namespace soilbin::reference {
@@ -74,6 +78,12 @@ void NeighbourList::rebuild(const Discs& d) {
     cell_discs_.resize(n);
     fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t k = 0; k < n; ++k) cell_discs_[fill_[cell_index_[k]]++] = static_cast<std::int32_t>(k);
+    // The discs' places and radii in the same order, so that the search reads them in a row.
+    for (auto* v : {&cell_x_, &cell_y_, &cell_r_}) v->resize(n);
+    for (std::size_t s = 0; s < n; ++s) {
+        const auto k = static_cast<std::size_t>(cell_discs_[s]);
+        cell_x_[s] = d.x_m[k], cell_y_[s] = d.y_m[k], cell_r_[s] = d.r_m[k];
+    }
 
     // Each thread lists the pairs of a range of first discs; the ranges, one
     // after the other, are the list sorted by (i, j) whatever the threads.
@@ -133,25 +143,61 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, std::size_t fir
     const double *x = d.x_m.data(), *y = d.y_m.data(), *r = d.r_m.data();
     const std::int32_t *cell_start = cell_start_.data(), *cell_discs = cell_discs_.data();
     const double skin_m = skin_m_;
+    std::size_t most_in_cells = 0;  // candidates' room: the discs of any nine cells, and a vector's spare
+    for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c)
+        most_in_cells = std::max(most_in_cells, static_cast<std::size_t>(cell_start[c + 1] - cell_start[c]));
+    out.candidates.resize(9 * most_in_cells + 8);
+    std::int32_t* candidates = out.candidates.data();
+    const double *cell_x = cell_x_.data(), *cell_y = cell_y_.data(), *cell_r = cell_r_.data();
     for (std::size_t i = first; i < end; ++i) {
         int cx, cy;
         grid.cell_of(d, i, cx, cy);
-        out.candidates.clear();
         const auto self = static_cast<std::int32_t>(i);
+        const double xi = x[i], yi = y[i], ri = r[i];
+        // The three cells of a row of the grid are one run of the cell
+        // order; every disc of the three runs is tested, without a branch.
+        std::size_t found = 0;
         for (int gy = std::max(0, cy - 1); gy <= std::min(grid.ny - 1, cy + 1); ++gy) {
-            for (int gx = std::max(0, cx - 1); gx <= std::min(grid.nx - 1, cx + 1); ++gx) {
-                const int c = gy * grid.nx + gx;
-                // A cell lists its discs in ascending order: those above i are at its end.
-                for (std::int32_t s = cell_start[c + 1]; s-- > cell_start[c] && cell_discs[s] > self;) {
-                    const std::int32_t j = cell_discs[s];
-                    const double dx = x[j] - x[i], dy = y[j] - y[i];
-                    const double cutoff = r[i] + r[j] + skin_m;
-                    if (dx * dx + dy * dy < cutoff * cutoff) out.candidates.push_back(j);
-                }
+            const int row = gy * grid.nx;
+            const std::int32_t run = cell_start[row + std::max(0, cx - 1)];
+            const std::int32_t run_end = cell_start[row + std::min(grid.nx - 1, cx + 1) + 1];
+            std::int32_t s = run;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+            // Eight at a time, the kept ones packed to the front.
+            const __m512d xi8 = _mm512_set1_pd(xi), yi8 = _mm512_set1_pd(yi), ri8 = _mm512_set1_pd(ri);
+            const __m512d skin8 = _mm512_set1_pd(skin_m);
+            const __m256i self8 = _mm256_set1_epi32(self);
+            for (; s < run_end; s += 8) {
+                const auto left = static_cast<unsigned>(run_end - s);
+                const auto lanes = static_cast<__mmask8>(left >= 8 ? 0xff : (1u << left) - 1);
+                const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(lanes, cell_x + s), xi8);
+                const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(lanes, cell_y + s), yi8);
+                const __m512d cutoff = _mm512_add_pd(_mm512_add_pd(ri8, _mm512_maskz_loadu_pd(lanes, cell_r + s)), skin8);
+                const __m512d dist_sq = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+                const __m256i j = _mm256_maskz_loadu_epi32(lanes, cell_discs + s);
+                const __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, dist_sq, _mm512_mul_pd(cutoff, cutoff), _CMP_LT_OQ) &
+                                      _mm256_cmpgt_epi32_mask(j, self8);
+                _mm256_storeu_si256(reinterpret_cast<__m256i*>(candidates + found), _mm256_maskz_compress_epi32(keep, j));
+                found += static_cast<std::size_t>(__builtin_popcount(keep));
+            }
+#endif
+            for (; s < run_end; ++s) {
+                const std::int32_t j = cell_discs[s];
+                const double dx = cell_x[s] - xi, dy = cell_y[s] - yi;
+                const double cutoff = ri + cell_r[s] + skin_m;
+                candidates[found] = j;
+                found += static_cast<std::size_t>((j > self) & (dx * dx + dy * dy < cutoff * cutoff));
             }
         }
-        std::sort(out.candidates.begin(), out.candidates.end());
-        for (const std::int32_t j : out.candidates) {
+        // By j (a handful: insertion).
+        for (std::size_t a = 1; a < found; ++a) {
+            const std::int32_t j = candidates[a];
+            std::size_t b = a;
+            for (; b > 0 && candidates[b - 1] > j; --b) candidates[b] = candidates[b - 1];
+            candidates[b] = j;
+        }
+        for (std::size_t a = 0; a < found; ++a) {
+            const std::int32_t j = candidates[a];
             PairEntry entry{static_cast<std::int32_t>(i), j, -1};
             double es_N = 0.0;
             while (old < pairs_.size() &&

@@ -69,6 +69,7 @@ private:
     std::vector<double> es_N_, scratch_es_N_;
     std::vector<double> x_at_build_, y_at_build_;
     std::vector<std::int32_t> cell_start_, cell_discs_, cell_index_;
+    std::vector<double> cell_x_, cell_y_, cell_r_;  // the discs' places and radii in cell order
     std::vector<FoundPairs> found_;
     std::vector<std::int32_t> fill_;
     std::vector<std::size_t> first_pair_, part_offsets_;
