@@ -34,14 +34,13 @@ namespace {
 // their discs' fields in the block's rows, into the block's forces (then the
 // ring's records) and its entries from `at` on.
 template <bool ReachesPast>
-void evaluate_tile(const bonds::LawParams& law, double dt_s, NeighbourList& list, std::size_t first_pair,
-                   std::size_t m, const PairForces* kept, PairBlock& block, std::size_t at) {
+void evaluate_tile(const bonds::LawParams& law, double dt_s, double* es, std::size_t first_pair, std::size_t m,
+                   const PairForces* kept, PairBlock& block, std::size_t at) {
     const double *xi = block.rows_i[kX], *yi = block.rows_i[kY], *vxi = block.rows_i[kVx];
     const double *vyi = block.rows_i[kVy], *wi = block.rows_i[kW], *ri = block.rows_i[kR];
     const double *xj = block.rows_j[kX], *yj = block.rows_j[kY], *vxj = block.rows_j[kVx];
     const double *vyj = block.rows_j[kVy], *wj = block.rows_j[kW], *rj = block.rows_j[kR];
     const std::int64_t *intact = block.bonded, *reaches = block.reaches_past_end;
-    double* es = list.springs_N().data() + first_pair;
     double *nx = block.forces[kNx], *ny = block.forces[kNy], *fn = block.forces[kFn], *fs = block.forces[kFs];
     double *cn = block.forces[kCn], *cs = block.forces[kCs];
     // Only read where ReachesPast: the forces of the pairs evaluated by the thread of their second disc.
@@ -127,10 +126,33 @@ void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRec
             load_disc_rows(records, i8, block.rows_i, q0);
             load_disc_rows(records, j8, block.rows_j, q0);
         }
-        if (kept) evaluate_tile<true>(law, dt_s, list, first_pair + tile0, m, kept, block, tile0);
-        else evaluate_tile<false>(law, dt_s, list, first_pair + tile0, m, kept, block, tile0);
+        double* es = list.springs_N().data() + first_pair + tile0;
+        if (kept) evaluate_tile<true>(law, dt_s, es, first_pair + tile0, m, kept, block, tile0);
+        else evaluate_tile<false>(law, dt_s, es, first_pair + tile0, m, kept, block, tile0);
         store_pair_records(block, m, ring, ring.slot(first_pair + tile0));
     }
+}
+
+void evaluate_listed_pairs(const bonds::LawParams& law, double dt_s, const Discs& d, const std::int32_t* intact,
+                           NeighbourList& list, const std::int32_t* pairs, std::size_t m, PairBlock& block) {
+    block.reserve(m);
+    block.touching_pairs = 0;
+    block.any_failed = false;
+    const double* fields[kDiscFields] = {d.x_m.data(),        d.y_m.data(),         d.vx_m_per_s.data(),
+                                         d.vy_m_per_s.data(), d.w_rad_per_s.data(), d.r_m.data()};
+    std::vector<double>& springs = list.springs_N();
+    for (std::size_t q = 0; q < m; ++q) {
+        const auto p = static_cast<std::size_t>(pairs[q]);
+        const auto i = static_cast<std::size_t>(list.first_discs()[p]), j = static_cast<std::size_t>(list.second_discs()[p]);
+        for (int f = 0; f < kDiscFields; ++f) {
+            block.rows_i[f][q] = fields[f][i];
+            block.rows_j[f][q] = fields[f][j];
+        }
+        block.bonded[q] = intact[p];
+        block.springs_N[q] = springs[p];
+    }
+    evaluate_tile<false>(law, dt_s, block.springs_N, 0, m, nullptr, block, 0);
+    for (std::size_t q = 0; q < m; ++q) springs[static_cast<std::size_t>(pairs[q])] = block.springs_N[q];
 }
 
 }  // namespace soilbin::reference

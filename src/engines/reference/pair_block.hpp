@@ -31,6 +31,7 @@ struct PairBlock {
     alignas(64) double rows_j[kDiscFields][kTile];
     // The tile's pairs: 1 where the bond holds; 1 where the pair reaches past the thread's discs.
     alignas(64) std::int64_t bonded[kTile], reaches_past_end[kTile];
+    alignas(64) double springs_N[kTile];  // the tangential springs of pairs taken from anywhere in the list
     // The tile's forces, field by field, before they go into the ring's records.
     alignas(64) double forces[kPairFields][kTile];
 
@@ -48,5 +49,11 @@ void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRec
                          const std::int32_t* intact, NeighbourList& list, std::size_t first_pair,
                          std::size_t end_pair, std::size_t end_disc, const PairForces* kept, PairRing& ring,
                          PairBlock& block);
+
+// The same for m <= PairBlock::kTile pairs named by their place in the list
+// (pairs[q]), their discs read from `d`: the block's forces and failures are
+// then entry q's.
+void evaluate_listed_pairs(const bonds::LawParams& law, double dt_s, const Discs& d, const std::int32_t* intact,
+                           NeighbourList& list, const std::int32_t* pairs, std::size_t m, PairBlock& block);
 
 }  // namespace soilbin::reference

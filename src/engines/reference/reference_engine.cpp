@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <thread>
+#include <utility>
 
 #include <omp.h>
 
@@ -183,12 +184,18 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
     };
     PairRing& ring = pair_rings_[thread];
     ring.reserve(incidence_.ring_size());
-    // The pairs from discs before `first`.
+    PairBlock& results = pair_blocks_[thread];
+    // The pairs from discs before `first`, a tile at a time.
     const std::int32_t* second = list_.second_discs();
+    alignas(64) std::int32_t reaching[PairBlock::kTile];
+    std::size_t reach = 0;
     for (std::size_t p = list_.first_pair(first > span ? first - span : 0); p < list_.first_pair(first); ++p) {
         const auto j = static_cast<std::size_t>(second[p]);
-        if (j >= first && j < end) keep_pair(p, ring, tally);
+        if (j < first || j >= end) continue;
+        reaching[reach++] = static_cast<std::int32_t>(p);
+        if (reach == PairBlock::kTile) keep_pairs(reaching, std::exchange(reach, 0), results, ring, tally);
     }
+    keep_pairs(reaching, reach, results, ring, tally);
     ready_[thread].step.store(step_serial_, std::memory_order_release);
     // The later threads that evaluate pairs of this range's last discs.
     const auto wait_for_kept_pairs = [&] {
@@ -196,7 +203,6 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
         for (std::size_t t = thread + 1; t < team && first_of(t) < end + span; ++t)
             while (ready_[t].step.load(std::memory_order_acquire) != step_serial_) wait_a_turn(turns);
     };
-    PairBlock& results = pair_blocks_[thread];
     BlockLoads& loads = block_loads_[thread];
     const std::vector<std::int32_t>& near_rigid = rigid_.near_any();
     auto next_near_rigid = std::lower_bound(near_rigid.begin(), near_rigid.end(), static_cast<std::int32_t>(first));
@@ -238,23 +244,23 @@ void ReferenceEngine::tally_block_pairs(std::size_t block_pair, std::size_t end_
                                       static_cast<bonds::FailureMode>(failed[q])});
 }
 
-// The law for pair p, kept in kept_ for the thread of its first disc, and in
-// this thread's ring for its second.
-void ReferenceEngine::keep_pair(std::size_t p, PairRing& ring, ThreadTally& tally) {
-    const PairEntry& pair = list_.pairs()[p];
-    bool intact = pair_intact_[p] != 0;
-    ContactOutcome c;  // all zero where the pair does not act
-    if (evaluate_disc_pair(soil_, world_.discs, pair.i, pair.j, intact, list_.springs_N()[p], dt_s_, c)) {
-        if (c.force.failed != bonds::FailureMode::none) tally.failures.push_back({p, pair.bond, c.force.failed});
-        if (c.touching) ++tally.touching_pairs;
+// The law for the m pairs pairs[q] (which reach this thread's discs from an
+// earlier thread's), kept in kept_ for the thread of their first discs, and in
+// this thread's ring for their second.
+void ReferenceEngine::keep_pairs(const std::int32_t* pairs, std::size_t m, PairBlock& results, PairRing& ring,
+                                 ThreadTally& tally) {
+    if (m == 0) return;
+    evaluate_listed_pairs(soil_, dt_s_, world_.discs, pair_intact_.data(), list_, pairs, m, results);
+    tally.touching_pairs += static_cast<std::size_t>(results.touching_pairs);
+    std::vector<double>* kept[kPairFields] = {&kept_.nx,   &kept_.ny,          &kept_.fn_N,
+                                              &kept_.fs_N, &kept_.cn_Ns_per_m, &kept_.cs_Ns_per_m};
+    for (std::size_t q = 0; q < m; ++q) {
+        const auto p = static_cast<std::size_t>(pairs[q]);
+        if (results.failed[q])
+            tally.failures.push_back({p, list_.pairs()[p].bond, static_cast<bonds::FailureMode>(results.failed[q])});
+        double* ours = ring[ring.slot(p)].field;
+        for (int f = 0; f < kPairFields; ++f) ours[f] = (*kept[f])[p] = results.forces[f][q];
     }
-    double* ours = ring[ring.slot(p)].field;
-    ours[kNx] = kept_.nx[p] = c.frame.n.x;
-    ours[kNy] = kept_.ny[p] = c.frame.n.y;
-    ours[kFn] = kept_.fn_N[p] = c.force.fn_N;
-    ours[kFs] = kept_.fs_N[p] = c.force.fs_N;
-    ours[kCn] = kept_.cn_Ns_per_m[p] = c.force.cn_Ns_per_m;
-    ours[kCs] = kept_.cs_Ns_per_m[p] = c.force.cs_Ns_per_m;
 }
 
 // Failures are recorded once the step is over, so that no thread reads a

@@ -74,7 +74,7 @@ private:
     void sweep(std::size_t thread, std::size_t team, const FirstOf& first_of, ThreadTally& tally);
     void tally_block_pairs(std::size_t block_pair, std::size_t end_pair, const PairBlock& results,
                            ThreadTally& tally) const;
-    void keep_pair(std::size_t p, PairRing& ring, ThreadTally& tally);
+    void keep_pairs(const std::int32_t* pairs, std::size_t m, PairBlock& results, PairRing& ring, ThreadTally& tally);
     void add_rigid_loads(std::size_t k, LoadSum& sum);
     double move_discs(std::size_t first, std::size_t end, const BlockLoads& loads);
     void record_failures();
