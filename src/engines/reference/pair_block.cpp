@@ -34,7 +34,7 @@ namespace {
 // their discs' fields in the block's rows, into the block's forces (then the
 // ring's records) and its entries from `at` on.
 template <bool ReachesPast>
-void evaluate_tile(const bonds::LawParams& law, double dt_s, double* es, std::size_t first_pair, std::size_t m,
+[[gnu::always_inline]] inline void evaluate_tile(const bonds::LawParams& law, double dt_s, double* es, std::size_t first_pair, std::size_t m,
                    const PairForces* kept, PairBlock& block, std::size_t at) {
     const double *xi = block.rows_i[kX], *yi = block.rows_i[kY], *vxi = block.rows_i[kVx];
     const double *vyi = block.rows_i[kVy], *wi = block.rows_i[kW], *ri = block.rows_i[kR];

@@ -22,12 +22,12 @@ void PairIncidence::rebuild(const NeighbourList& list, std::size_t discs, std::s
     ring_size_ = std::bit_ceil(window);
     const auto slot = [mask = ring_size_ - 1](std::size_t p) { return static_cast<std::int32_t>(p & mask); };
 
-    const std::size_t groups = (n + kLanes - 1) / kLanes;
-    lower_.resize(n);
-    filled_.resize(n);
-    group_start_.resize(groups + 1);
-    group_start_[0] = 0;
-    const auto no_pair = static_cast<std::int32_t>(ring_size_ << 1);  // the zero slot
+    const std::size_t groups = (n + kLanes - 1) / kLanes, lanes = groups * kLanes;
+    for (auto* v : {&lower_, &own_first_, &own_, &filled_}) v->assign(lanes, 0);
+    rows_.resize(groups);
+    lower_start_.resize(groups + 1);
+    lower_start_[0] = 0;
+    const auto no_pair = static_cast<std::int32_t>(ring_size_);  // the zero slot
 #pragma omp parallel
     {
         // Each thread lays out a range of groups; the pairs reaching its discs
@@ -38,35 +38,35 @@ void PairIncidence::rebuild(const NeighbourList& list, std::size_t discs, std::s
         const std::size_t k0 = g0 * kLanes, k1 = std::min(n, g1 * kLanes);
         const std::size_t p0 = first_pair[k0 > span ? k0 - span : 0], p1 = first_pair[k1];
         const auto mine = [&](std::size_t j) { return j >= k0 && j < k1; };
-        std::fill(lower_.begin() + k0, lower_.begin() + k1, 0);
         for (std::size_t p = p0; p < p1; ++p)
             if (const auto j = static_cast<std::size_t>(second[p]); mine(j)) ++lower_[j];
+        for (std::size_t k = k0; k < k1; ++k) {
+            own_first_[k] = static_cast<std::int32_t>(first_pair[k]);
+            own_[k] = static_cast<std::int32_t>(first_pair[k + 1] - first_pair[k]);
+        }
         for (std::size_t g = g0; g < g1; ++g) {
-            std::size_t rows = 0;
-            for (std::size_t k = g * kLanes; k < std::min(n, (g + 1) * kLanes); ++k)
-                rows = std::max(rows, static_cast<std::size_t>(lower_[k]) + first_pair[k + 1] - first_pair[k]);
-            group_start_[g + 1] = rows * kLanes;
+            std::int32_t lower_rows = 0, rows = 0;
+            for (std::size_t k = g * kLanes; k < (g + 1) * kLanes; ++k) {
+                lower_rows = std::max(lower_rows, lower_[k]);
+                rows = std::max(rows, lower_[k] + own_[k]);
+            }
+            lower_start_[g + 1] = static_cast<std::size_t>(lower_rows) * kLanes;
+            rows_[g] = rows;
         }
 #pragma omp barrier
 #pragma omp single
         {
-            for (std::size_t g = 0; g < groups; ++g) group_start_[g + 1] += group_start_[g];
-            resize_with_room(entries_, group_start_[groups]);
+            for (std::size_t g = 0; g < groups; ++g) lower_start_[g + 1] += lower_start_[g];
+            resize_with_room(lower_slots_, lower_start_[groups]);
         }
-        std::fill(entries_.begin() + static_cast<std::ptrdiff_t>(group_start_[g0]),
-                  entries_.begin() + static_cast<std::ptrdiff_t>(group_start_[g1]), no_pair);
-        const auto entry = [&](std::size_t k, std::size_t t) -> std::int32_t& {
-            return entries_[group_start_[k / kLanes] + t * kLanes + k % kLanes];
-        };
-        // Pairs with a lower disc: the list is sorted by that disc, so each
-        // second disc meets them in its sum's order.
-        std::fill(filled_.begin() + k0, filled_.begin() + k1, 0);
+        std::fill(lower_slots_.begin() + static_cast<std::ptrdiff_t>(lower_start_[g0]),
+                  lower_slots_.begin() + static_cast<std::ptrdiff_t>(lower_start_[g1]), no_pair);
+        // The list is sorted by the lower disc, so each second disc meets its
+        // pairs in its sum's order.
         for (std::size_t p = p0; p < p1; ++p)
             if (const auto j = static_cast<std::size_t>(second[p]); mine(j))
-                entry(j, static_cast<std::size_t>(filled_[j]++)) = slot(p) << 1 | 1;
-        for (std::size_t k = k0; k < k1; ++k)
-            for (std::size_t p = first_pair[k]; p < first_pair[k + 1]; ++p)
-                entry(k, static_cast<std::size_t>(lower_[k]) + (p - first_pair[k])) = slot(p) << 1;
+                lower_slots_[lower_start_[j / kLanes] + static_cast<std::size_t>(filled_[j]++) * kLanes + j % kLanes] =
+                    slot(p);
     }
 }
 

@@ -45,25 +45,22 @@ template <bool Implicit>
 void add_disc_pairs(const PairIncidence& incidence, const PairRing& ring, double r, std::size_t k, BlockLoads& loads) {
     LoadSum sum = loads.get(k);
     bonds::DampingMatrix& m = sum.damping;
-    const std::int32_t* entry = incidence.entries(k / kLanes) + k % kLanes;
-    for (std::size_t t = 0, rows = incidence.rows(k / kLanes); t < rows; ++t) {
-        const std::int32_t e = entry[t * kLanes];
-        const double* f = ring[static_cast<std::size_t>(e >> 1)].field;
-        const bool second = e & 1;
+    incidence.for_each_pair(k, [&](std::size_t slot, bool second) {
+        const double* f = ring[slot].field;
         const double nx = f[kNx], ny = f[kNy], fn = f[kFn], fs = f[kFs];
         const double tx = -ny, ty = nx;  // perp(n)
         const double fx = fs * tx - fn * nx, fy = fs * ty - fn * ny;  // bonds::pair_load's force on i
         sum.fx_N += second ? -fx : fx;
         sum.fy_N += second ? -fy : fy;
         sum.torque_Nm += r * fs;
-        if (!Implicit) continue;
+        if (!Implicit) return;
         const double cn = f[kCn], cs = f[kCs];
         const double cnx = cn * nx, cny = cn * ny, ctx = cs * tx, cty = cs * ty;
         const double lever = second ? -r : r;
         m.xx += cnx * nx, m.xy += cnx * ny, m.yy += cny * ny;
         m.xx += ctx * tx, m.xy += ctx * ty, m.yy += cty * ty;
         m.xw += ctx * lever, m.yw += cty * lever, m.ww += cs * lever * lever;
-    }
+    });
     loads.set(k, sum);
 }
 
@@ -84,16 +81,28 @@ void add_group_pairs(const PairIncidence& incidence, const PairRing& ring, const
     __m512d torque = _mm512_load_pd(loads.torque_Nm + o);
     __m512d xx = _mm512_load_pd(loads.xx + o), xy = _mm512_load_pd(loads.xy + o), yy = _mm512_load_pd(loads.yy + o);
     __m512d xw = _mm512_load_pd(loads.xw + o), yw = _mm512_load_pd(loads.yw + o), ww = _mm512_load_pd(loads.ww + o);
-    const std::int32_t* entry = incidence.entries(g);
-    const __m256i one = _mm256_set1_epi32(1);
-    // Lanes outside the block read the slot that stays zero.
-    const __m256i no_pair = _mm256_set1_epi32(static_cast<std::int32_t>(ring.size() << 1));
+    // A row's slot for each lane: its pair from a lower disc, else its own
+    // pair, else (and outside the block) the slot that stays zero.
+    const std::size_t d0 = g * kLanes;
+    const __m256i lower = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(incidence.lower_counts() + d0));
+    const __m256i own = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(incidence.own_firsts() + d0));
+    const __m256i count = _mm256_add_epi32(
+        lower, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(incidence.own_counts() + d0)));
+    const __m256i no_pair = _mm256_set1_epi32(static_cast<std::int32_t>(ring.size()));
+    const __m256i mask = _mm256_set1_epi32(static_cast<std::int32_t>(ring.size() - 1));
+    const std::int32_t* lower_slots = incidence.lower_slots(g);
+    const std::size_t lower_rows = incidence.lower_rows(g);
     for (std::size_t t = 0, rows = incidence.rows(g); t < rows; ++t) {
-        const __m256i e = _mm256_mask_mov_epi32(
-            no_pair, lanes, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(entry + t * kLanes)));
-        const __mmask8 second = _mm256_test_epi32_mask(e, one);
+        const __m256i row = _mm256_set1_epi32(static_cast<std::int32_t>(t));
+        const __mmask8 second = _mm256_cmpgt_epi32_mask(lower, row);
+        const __mmask8 listed = _mm256_mask_cmpgt_epi32_mask(lanes, count, row);
+        const __m256i own_slot = _mm256_and_si256(_mm256_add_epi32(own, _mm256_sub_epi32(row, lower)), mask);
+        const __m256i lower_slot =
+            t < lower_rows ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lower_slots + t * kLanes)) : no_pair;
+        const __m256i slot =
+            _mm256_mask_mov_epi32(no_pair, listed, _mm256_mask_mov_epi32(own_slot, second, lower_slot));
         alignas(32) std::int32_t s[kLanes];
-        _mm256_store_si256(reinterpret_cast<__m256i*>(s), _mm256_srai_epi32(e, 1));
+        _mm256_store_si256(reinterpret_cast<__m256i*>(s), slot);
         __m512d in[8], f[8];
         for (std::size_t l = 0; l < kLanes; ++l) in[l] = _mm512_load_pd(ring[static_cast<std::size_t>(s[l])].field);
         transpose8(in, f);

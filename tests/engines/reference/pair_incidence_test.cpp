@@ -6,7 +6,6 @@
 // hold every pair a block's discs reach.
 #include <catch2/catch.hpp>
 
-#include <map>
 #include <utility>
 
 #include "engines/reference/pair_incidence.hpp"
@@ -44,29 +43,27 @@ TEST_CASE("each disc's pairs are laid out in its sum's order, on the right side,
         CHECK(list.first_pair(std::min(d.size(), b + block)) - list.first_pair(lo) <= ring);
     }
 
-    // What each disc's entries must be: its pairs with lower discs, then its own, as slot << 1 | second.
-    std::map<std::size_t, std::vector<std::int32_t>> expected;
-    const auto slot = [&](std::size_t p) { return static_cast<std::int32_t>(p % ring); };
+    // What each disc's sum must take: its pairs with lower discs, then its own, as (slot, second disc?).
+    const auto slot = [&](std::size_t p) { return p % ring; };
+    std::vector<std::vector<std::pair<std::size_t, bool>>> expected(d.size());
+    for (std::size_t p = 0; p < list.pairs().size(); ++p)
+        expected[static_cast<std::size_t>(list.pairs()[p].j)].push_back({slot(p), true});
     for (std::size_t k = 0; k < d.size(); ++k)
-        for (std::size_t p = 0; p < list.pairs().size(); ++p)
-            if (static_cast<std::size_t>(list.pairs()[p].j) == k) expected[k].push_back(slot(p) << 1 | 1);
-    for (std::size_t k = 0; k < d.size(); ++k)
-        for (std::size_t p = list.first_pair(k); p < list.first_pair(k + 1); ++p) expected[k].push_back(slot(p) << 1);
+        for (std::size_t p = list.first_pair(k); p < list.first_pair(k + 1); ++p) expected[k].push_back({slot(p), false});
 
     REQUIRE(incidence.groups() == (d.size() + 7) / 8);
     std::size_t listed = 0;
     for (std::size_t k = 0; k < d.size(); ++k) {
         INFO("disc " << k);
-        const std::size_t g = k / PairIncidence::kLanes, lane = k % PairIncidence::kLanes;
-        std::vector<std::int32_t> got;
-        for (std::size_t t = 0; t < incidence.rows(g); ++t) {
-            const std::int32_t e = incidence.entries(g)[t * PairIncidence::kLanes + lane];
-            if (e == static_cast<std::int32_t>(ring << 1)) continue;  // padding
-            REQUIRE(got.size() == t);  // padding only after the disc's pairs
-            got.push_back(e);
-        }
+        std::vector<std::pair<std::size_t, bool>> got;
+        incidence.for_each_pair(k, [&](std::size_t s, bool second) { got.push_back({s, second}); });
         CHECK(got == expected[k]);
         listed += got.size();
+        // The group's rows hold its longest list; the rows of pairs from lower discs, padded with the zero slot.
+        const std::size_t g = k / PairIncidence::kLanes, lane = k % PairIncidence::kLanes;
+        CHECK(got.size() <= incidence.rows(g));
+        for (std::size_t t = static_cast<std::size_t>(incidence.lower_counts()[k]); t < incidence.lower_rows(g); ++t)
+            CHECK(incidence.lower_slots(g)[t * PairIncidence::kLanes + lane] == static_cast<std::int32_t>(ring));
     }
     CHECK(listed == 2 * list.pairs().size());
 }
