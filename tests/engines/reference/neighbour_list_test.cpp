@@ -6,21 +6,12 @@
 #include <utility>
 
 #include "engines/reference/neighbour_list.hpp"
+#include "support/scattered_discs.hpp"
 
 using namespace soilbin;
 using namespace soilbin::reference;
 
 namespace {
-Discs random_discs(int n, std::uint64_t seed) {
-    Discs d;
-    std::uint64_t state = seed;
-    auto uniform = [&state] {
-        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-        return static_cast<double>(state >> 11) * 0x1.0p-53;
-    };
-    for (int k = 0; k < n; ++k) d.add({0.3 * uniform(), 0.2 * uniform()}, uniform() < 0.5 ? 0.004 : 0.0035, 0.02, 0);
-    return d;
-}
 
 std::set<std::pair<int, int>> brute_force(const Discs& d, double skin) {
     std::set<std::pair<int, int>> pairs;
@@ -34,7 +25,7 @@ std::set<std::pair<int, int>> brute_force(const Discs& d, double skin) {
 }  // namespace
 
 TEST_CASE("the neighbour list equals the all-pairs search", "[neighbours]") {
-    Discs d = random_discs(1500, 7);
+    Discs d = testing::scattered_discs(1500, 7, 0.3, 0.2);
     NeighbourList list(0.001);
     list.update(d, true);
     std::set<std::pair<int, int>> listed;
@@ -44,7 +35,7 @@ TEST_CASE("the neighbour list equals the all-pairs search", "[neighbours]") {
 }
 
 TEST_CASE("pairs keep their history across a rebuild; new pairs start clean", "[neighbours]") {
-    Discs d = random_discs(800, 11);
+    Discs d = testing::scattered_discs(800, 11, 0.3, 0.2);
     NeighbourList list(0.001);
     list.update(d, true);
     for (std::size_t k = 0; k < list.pairs().size(); ++k) {

@@ -9,26 +9,14 @@
 #include <utility>
 
 #include "engines/reference/pair_incidence.hpp"
+#include "support/scattered_discs.hpp"
 
 using namespace soilbin;
 using namespace soilbin::reference;
 
-namespace {
-Discs scattered_discs(int n, std::uint64_t seed) {
-    Discs d;
-    std::uint64_t state = seed;
-    auto uniform = [&state] {
-        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-        return static_cast<double>(state >> 11) * 0x1.0p-53;
-    };
-    for (int k = 0; k < n; ++k) d.add({0.2 * uniform(), 0.1 * uniform()}, uniform() < 0.5 ? 0.004 : 0.0035, 0.02, 0);
-    return d;
-}
-}  // namespace
-
 TEST_CASE("each disc's pairs are laid out in its sum's order, on the right side, padded with the zero slot",
           "[reference]") {
-    const Discs d = scattered_discs(501, 3);  // not a whole number of groups
+    const Discs d = testing::scattered_discs(501, 3, 0.2, 0.1);  // not a whole number of groups
     NeighbourList list(0.0035);
     list.update(d, true);
     const std::size_t block = 64;
