@@ -3,8 +3,8 @@
 // with its median (over the repetitions) particle-steps per second and ns per
 // particle-step, the scaling series' cost per step relative to its first bin
 // (from the medians, and from each bin's fastest repetition where the
-// benchmark reports a "min" statistic), and the speed targets for the
-// reference engine on the paper bed.
+// benchmark reports a "min" statistic), and the targets: the reference
+// engine's speed on the paper bed, and the scaling series' cost per disc.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -62,10 +62,31 @@ public:
                 if (row.name == name)
                     std::printf("target %s: %.0f M particle-steps/s, measured %.2f M: %s\n", name, target * 1e-6,
                                 row.rate * 1e-6, row.rate >= target ? "met" : "not met");
+        // Each bin of the scaling series against the one before (4 times the
+        // discs at most 4.4 times the cost per step): at most 1.1 times the
+        // cost per particle-step.
+        const Row* before = nullptr;
+        for (const Row& row : rows_) {
+            if (row.name.rfind("BM_reference_scaling", 0) != 0) continue;
+            if (before) {
+                const double per_disc = row.ns / before->ns;
+                const auto mine = fastest_ns_.find(row.name), theirs = fastest_ns_.find(before->name);
+                const double fastest = mine != fastest_ns_.end() && theirs != fastest_ns_.end() && theirs->second > 0.0
+                                           ? mine->second / theirs->second
+                                           : 0.0;
+                std::printf("target %s against %s: at most %.1fx the cost per particle-step, measured %.2fx "
+                            "(%.2fx fastest runs): %s\n",
+                            row.name.c_str(), before->name.c_str(), kScalingBound, per_disc, fastest,
+                            per_disc <= kScalingBound ? "met" : "not met");
+            }
+            before = &row;
+        }
         std::fflush(stdout);
     }
 
 private:
+    static constexpr double kScalingBound = 1.1;  // the 4.4x the cost per step for 4x the discs
+
     static std::string ratio_text(double cost, double first_cost, double discs_ratio) {
         char text[64];
         std::snprintf(text, sizeof text, "%.2fx for %.2fx", cost / first_cost, discs_ratio);
