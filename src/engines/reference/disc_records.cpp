@@ -5,8 +5,8 @@
 namespace soilbin::reference {
 
 void copy_disc_records(const Discs& d, std::size_t first, std::size_t end, DiscRecords& records) {
-    const double* fields[kDiscFields] = {d.x_m.data(),        d.y_m.data(),         d.vx_m_per_s.data(),
-                                         d.vy_m_per_s.data(), d.w_rad_per_s.data(), d.r_m.data()};
+    const DiscFieldArrays arrays(d);
+    const double* const* fields = arrays.field;
     std::size_t k = first;
 #if defined(__AVX512F__)
     // Eight at a time: one load per field, turned round into eight records.

@@ -17,6 +17,14 @@ namespace soilbin::reference {
 // The fields the pair loop reads, in a record's order.
 enum DiscField { kX, kY, kVx, kVy, kW, kR, kDiscFields };
 
+// The Discs arrays behind each field, in that order.
+struct DiscFieldArrays {
+    const double* field[kDiscFields];
+    explicit DiscFieldArrays(const Discs& d)
+        : field{d.x_m.data(), d.y_m.data(), d.vx_m_per_s.data(), d.vy_m_per_s.data(), d.w_rad_per_s.data(),
+                d.r_m.data()} {}
+};
+
 struct alignas(64) DiscRecord {
     double field[8];  // a DiscField's value (m, m/s, rad/s), two spare
 };

@@ -10,8 +10,10 @@
 
 namespace soilbin::reference {
 
-void PairBlock::reserve(std::size_t n) {
+void PairBlock::start(std::size_t n) {
     if (failed.size() < n) failed.resize(n);
+    touching_pairs = 0;
+    any_failed = false;
 }
 
 namespace {
@@ -102,9 +104,7 @@ void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRec
                          std::size_t end_pair, std::size_t end_disc, const PairForces* kept, PairRing& ring,
                          PairBlock& block) {
     const std::size_t n = end_pair - first_pair;
-    block.reserve(n);
-    block.touching_pairs = 0;
-    block.any_failed = false;
+    block.start(n);
     for (std::size_t tile0 = 0, m = 0; tile0 < n; tile0 += m) {
         // A tile ends where the ring wraps round.
         m = std::min({PairBlock::kTile, n - tile0, ring.size() - ring.slot(first_pair + tile0)});
@@ -121,7 +121,7 @@ void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRec
                 const std::size_t q = q0 + l < m ? q0 + l : 0;
                 i8[l] = first[q];
                 // A pair reaching past the end reads its first disc twice, and is not used.
-                j8[l] = static_cast<std::size_t>(second[q]) >= end_disc ? first[q] : second[q];
+                j8[l] = block.reaches_past_end[q] ? first[q] : second[q];
             }
             load_disc_rows(records, i8, block.rows_i, q0);
             load_disc_rows(records, j8, block.rows_j, q0);
@@ -135,11 +135,9 @@ void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRec
 
 void evaluate_listed_pairs(const bonds::LawParams& law, double dt_s, const Discs& d, const std::int32_t* intact,
                            NeighbourList& list, const std::int32_t* pairs, std::size_t m, PairBlock& block) {
-    block.reserve(m);
-    block.touching_pairs = 0;
-    block.any_failed = false;
-    const double* fields[kDiscFields] = {d.x_m.data(),        d.y_m.data(),         d.vx_m_per_s.data(),
-                                         d.vy_m_per_s.data(), d.w_rad_per_s.data(), d.r_m.data()};
+    block.start(m);
+    const DiscFieldArrays arrays(d);
+    const double* const* fields = arrays.field;
     std::vector<double>& springs = list.springs_N();
     for (std::size_t q = 0; q < m; ++q) {
         const auto p = static_cast<std::size_t>(pairs[q]);

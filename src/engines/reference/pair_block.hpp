@@ -35,7 +35,8 @@ struct PairBlock {
     // The tile's forces, field by field, before they go into the ring's records.
     alignas(64) double forces[kPairFields][kTile];
 
-    void reserve(std::size_t n);
+    // Room for n pairs' failures, and the counts cleared, for a new block.
+    void start(std::size_t n);
 };
 
 // Evaluates pairs [first_pair, end_pair) into `ring` (slot by slot) and
