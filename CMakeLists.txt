@@ -28,6 +28,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 
 # Reproducible floating point: no fused multiply-add contraction, so that a
 # run gives the same bits whatever the compiler decides to fuse.
@@ -79,6 +80,7 @@ add_library(soilbin_core STATIC
   src/pictures/bin_picture.cpp
   src/pictures/plot.cpp
   src/pictures/run_plots.cpp
+  src/pictures/png_file.cpp
   src/pictures/image_file.cpp
   src/pictures/saved_run.cpp
   src/pictures/render_results.cpp
@@ -125,7 +127,7 @@ configure_file(src/viewer/page_template.hpp.in ${PROJECT_BINARY_DIR}/generated/v
 target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(soilbin_core PUBLIC box2d::box2d tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-                      CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::CAIRO Eigen3::Eigen)
+                      CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::CAIRO PkgConfig::PNG Eigen3::Eigen)
 
 add_executable(soilbin src/cli/main.cpp)
 target_link_libraries(soilbin PRIVATE soilbin_core)

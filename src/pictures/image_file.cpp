@@ -6,6 +6,8 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 
+#include "pictures/png_file.hpp"
+
 namespace soilbin::pictures {
 
 const char* extension(ImageFormat format) {
@@ -42,14 +44,15 @@ std::filesystem::path write_image(const std::filesystem::path& stem, ImageFormat
     draw(cr);
     cairo_status_t status = cairo_status(cr);
     cairo_destroy(cr);
-    if (status == CAIRO_STATUS_SUCCESS && format == ImageFormat::png)
-        status = cairo_surface_write_to_png(surface, temporary.c_str());
+    std::string png_failure;
+    if (status == CAIRO_STATUS_SUCCESS && format == ImageFormat::png) png_failure = write_png(surface, temporary.string());
     cairo_surface_finish(surface);
     if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface);
     cairo_surface_destroy(surface);
-    if (status != CAIRO_STATUS_SUCCESS) {
+    if (status != CAIRO_STATUS_SUCCESS || !png_failure.empty()) {
         std::error_code ignored;
         std::filesystem::remove(temporary, ignored);
+        if (!png_failure.empty()) throw std::runtime_error("cannot write " + path.string() + ": " + png_failure);
         check(status, path);
     }
     std::filesystem::rename(temporary, path);
