@@ -21,6 +21,7 @@ public:
     std::int32_t first(std::int32_t bond) const { return i_[bond]; }
     std::int32_t second(std::int32_t bond) const { return j_[bond]; }
     FailureMode mode(std::int32_t bond) const { return mode_[bond]; }
+    const FailureMode* modes() const { return mode_.data(); }  // by bond
     double failure_time_s(std::int32_t bond) const { return failure_time_s_[bond]; }
 
     std::size_t intact_count() const { return size() - broken_total(); }

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -111,6 +112,7 @@ int main(int argc, char** argv) {
         std::printf("discs %zu steps %d threads %d wall %.3f s  %.2f M particle-steps/s  bonds broken %zu  hash %016llx\n",
                     d.size(), steps, threads, wall_s, static_cast<double>(d.size()) * steps / wall_s * 1e-6,
                     engine->world().bonds.broken_total(), static_cast<unsigned long long>(state_hash(d)));
+        if (std::getenv("SOILBIN_DETAILS")) std::fprintf(stderr, "%s\n", engine->details().dump().c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "soilbin_step_hash: %s\n", e.what());
         return 1;

@@ -13,23 +13,187 @@
 
 namespace soilbin::reference {
 
-bool NeighbourList::update(const Discs& discs, bool force, double worst_move_sq_m2) {
-    const bool due = force || discs.size() != x_at_build_.size() ||
-                     (worst_move_sq_m2 < 0.0 ? moved_too_far(discs) : worst_move_sq_m2 > rebuild_move_sq_m2());
-    if (due) rebuild(discs);
-    return due;
+// Whether a pair's bond holds: it has one and, where a table is given, the
+// table says so; read without a branch (a pair without a bond reads bond 0,
+// or a stand-in where the table is empty).
+struct NeighbourList::BondState {
+    const bonds::FailureMode* modes;
+    bool every_bond_holds;
+    bonds::FailureMode none = bonds::FailureMode::none;
+    explicit BondState(const bonds::BondTable* table)
+        : modes(table && table->size() > 0 ? table->modes() : &none), every_bond_holds(!table) {
+        if (!(table && table->size() > 0)) modes = &none;
+    }
+    bool intact(std::int32_t bond) const {
+        const bool has_bond = bond >= 0;
+        return has_bond & (every_bond_holds | (modes[has_bond ? bond : 0] == bonds::FailureMode::none));
+    }
+};
+
+void NeighbourList::reset() {
+    pairs_.clear();
+    es_N_.clear();
+    x_at_build_.clear();
+    x_at_refresh_.clear();
+    active_ = ActivePairs{};
+    listed_in_active_ = false;
+    filtering_ = true;
 }
 
-bool NeighbourList::moved_too_far(const Discs& d) const {
-    const double limit_sq = rebuild_move_sq_m2();
-    const double *x = d.x_m.data(), *y = d.y_m.data(), *x0 = x_at_build_.data(), *y0 = y_at_build_.data();
-    double worst_sq = 0.0;  // the largest squared move, found without an early exit so that it runs several discs at once
+NeighbourList::Update NeighbourList::update(const Discs& discs, bool force, double worst_move_sq_m2,
+                                            const bonds::BondTable* bonds) {
+    const auto rebuild_all = [&] {
+        keep_active_history();
+        rebuild(discs, BondState(bonds));
+        return Update::rebuilt;
+    };
+    if (force || discs.size() != x_at_build_.size()) return rebuild_all();
+    const double moved_m = std::sqrt(worst_move_sq_m2 < 0.0 ? this->worst_move_sq_m2(discs) : worst_move_sq_m2);
+    // No disc has moved more than this since the build: some may have moved
+    // half the skin, which only a scan can tell.
+    if (moved_at_refresh_m_ + moved_m > 0.5 * skin_m_) {
+        if (moved_since_build_sq_m2(discs) > 0.25 * skin_m_ * skin_m_) return rebuild_all();
+    } else if (!filtering_ || moved_m <= 0.5 * active_skin_m_) {
+        return Update::none;
+    }
+    keep_active_history();
+    flag_pairs(discs, BondState(bonds));
+    choose_active(discs, false);
+    return Update::refreshed;
+}
+
+void NeighbourList::link_bonds(const Discs& discs, const bonds::BondTable& table) {
+    keep_active_history();
+    std::size_t p = 0;
+    for (std::size_t b = 0; b < table.size(); ++b) {
+        const std::int32_t i = table.first(b), j = table.second(b);
+        while (p < pairs_.size() && (pairs_[p].i < i || (pairs_[p].i == i && pairs_[p].j < j))) ++p;
+        if (p < pairs_.size() && pairs_[p].i == i && pairs_[p].j == j) pairs_[p].bond = static_cast<std::int32_t>(b);
+    }
+    flag_pairs(discs, BondState(&table));
+    choose_active(discs, true);
+}
+
+double NeighbourList::worst_move_sq_m2(const Discs& d) const {
+    return largest_move_sq_m2(d, x_at_refresh_.data(), y_at_refresh_.data(), 0, d.size());
+}
+
+double NeighbourList::moved_since_build_sq_m2(const Discs& d) const {
+    return largest_move_sq_m2(d, x_at_build_.data(), y_at_build_.data(), 0, d.size());
+}
+
+double NeighbourList::largest_move_sq_m2(const Discs& d, const double* x0, const double* y0, std::size_t first,
+                                         std::size_t end) {
+    const double *x = d.x_m.data(), *y = d.y_m.data();
+    double worst_sq = 0.0;  // found without an early exit, so that it runs several discs at once
 #pragma omp simd reduction(max : worst_sq)
-    for (std::size_t k = 0; k < d.size(); ++k) {
+    for (std::size_t k = first; k < end; ++k) {
         const double dx = x[k] - x0[k], dy = y[k] - y0[k];
         worst_sq = std::max(worst_sq, dx * dx + dy * dy);
     }
-    return worst_sq > limit_sq;
+    return worst_sq;
+}
+
+std::size_t NeighbourList::first_listed(std::size_t k) const {
+    return static_cast<std::size_t>(std::lower_bound(pairs_.begin(), pairs_.end(), static_cast<std::int32_t>(k),
+                                                     [](const PairEntry& e, std::int32_t i) { return e.i < i; }) -
+                                    pairs_.begin());
+}
+
+void NeighbourList::keep_active_history() {
+    ActivePairs& a = active_;
+    if (listed_in_active_) {  // every listed pair was active, in place
+        pairs_.swap(a.pairs);
+        es_N_.swap(a.es_N);
+        listed_in_active_ = false;
+        return;
+    }
+    const auto n = static_cast<std::ptrdiff_t>(a.pairs.size());
+#pragma omp parallel for schedule(static) if (n > 100000)
+    for (std::ptrdiff_t q = 0; q < n; ++q) {
+        const std::size_t p = a.listed[static_cast<std::size_t>(q)];
+        es_N_[p] = a.es_N[static_cast<std::size_t>(q)];
+        pairs_[p].bond = a.pairs[static_cast<std::size_t>(q)].bond;
+    }
+}
+
+void NeighbourList::flag_pairs(const Discs& d, const BondState& bonds) {
+    const std::size_t listed = pairs_.size();
+    resize_with_room(active_flag_, listed);
+    resize_with_room(intact_flag_, listed);
+    const double *x = d.x_m.data(), *y = d.y_m.data(), *r = d.r_m.data();
+    const double active_skin_m = active_skin_m_;
+    const auto m = static_cast<std::ptrdiff_t>(listed);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t p = 0; p < m; ++p) {
+        const PairEntry& e = pairs_[static_cast<std::size_t>(p)];
+        const auto i = static_cast<std::size_t>(e.i), j = static_cast<std::size_t>(e.j);
+        const double dx = x[j] - x[i], dy = y[j] - y[i], cutoff = r[i] + r[j] + active_skin_m;
+        const bool intact = bonds.intact(e.bond);
+        intact_flag_[static_cast<std::size_t>(p)] = intact;
+        active_flag_[static_cast<std::size_t>(p)] =
+            intact | (es_N_[static_cast<std::size_t>(p)] != 0.0) | (dx * dx + dy * dy < cutoff * cutoff);
+    }
+}
+
+void NeighbourList::choose_active(const Discs& d, bool may_stop_filtering) {
+    ++refreshes_;
+    const std::size_t n = d.size(), listed = pairs_.size();
+    x_at_refresh_ = d.x_m;
+    y_at_refresh_ = d.y_m;
+    ActivePairs& a = active_;
+    a.first_pair.resize(n + 1);
+    a.max_span = 0;
+    double moved_sq = 0.0;
+    std::vector<std::size_t>& offsets = part_offsets_;
+#pragma omp parallel reduction(max : moved_sq)
+    {
+        // Each thread takes the pairs of a range of first discs (the list is
+        // sorted by i), counts its choice, then copies it into place.
+        const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+        const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t k0 = n * thread / threads, k1 = n * (thread + 1) / threads;
+        const std::size_t p0 = first_listed(k0), p1 = first_listed(k1);
+        std::size_t chosen = 0;
+        for (std::size_t p = p0; p < p1; ++p) chosen += active_flag_[p];
+        moved_sq = largest_move_sq_m2(d, x_at_build_.data(), y_at_build_.data(), k0, k1);
+#pragma omp single
+        offsets.assign(threads + 1, 0);
+        offsets[thread + 1] = chosen;
+#pragma omp barrier
+#pragma omp single
+        {
+            for (std::size_t t = 0; t < threads; ++t) offsets[t + 1] += offsets[t];
+            if (may_stop_filtering) filtering_ = worth_filtering(offsets[threads], listed);
+            if (!filtering_)
+                for (std::size_t t = 0; t < threads; ++t) offsets[t + 1] = first_listed(n * (t + 1) / threads);
+            const std::size_t total = offsets[threads];
+            for (auto* v : {&a.first_disc, &a.second_disc, &a.intact}) resize_with_room(*v, total);
+            resize_with_room(a.pairs, total);
+            resize_with_room(a.es_N, total);
+            resize_with_room(a.listed, total);
+            a.first_pair[n] = total;
+        }
+        const bool every_pair = !filtering_;
+        std::size_t q = offsets[thread], span = 0;
+        for (std::size_t k = k0, p = p0; k < k1; ++k) {
+            a.first_pair[k] = q;
+            for (; p < p1 && static_cast<std::size_t>(pairs_[p].i) == k; ++p) {
+                if (!every_pair && !active_flag_[p]) continue;
+                const PairEntry& e = pairs_[p];
+                a.pairs[q] = e;
+                a.es_N[q] = es_N_[p];
+                a.intact[q] = intact_flag_[p];
+                a.first_disc[q] = e.i, a.second_disc[q] = e.j;
+                a.listed[q] = p;
+                span = std::max(span, static_cast<std::size_t>(e.j - e.i));
+                ++q;
+            }
+        }
+#pragma omp critical
+        a.max_span = std::max(a.max_span, span);
+    }
+    moved_at_refresh_m_ = std::sqrt(moved_sq);
 }
 
 // The cell grid of a rebuild: cells no smaller than the cutoff over the discs' bounding box.
@@ -42,18 +206,25 @@ struct NeighbourList::Grid {
     }
 };
 
-void NeighbourList::rebuild(const Discs& d) {
+void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
     ++builds_;
     const std::size_t n = d.size();
     x_at_build_ = d.x_m;
     y_at_build_ = d.y_m;
+    x_at_refresh_ = d.x_m;
+    y_at_refresh_ = d.y_m;
+    moved_at_refresh_m_ = 0.0;
+    ++refreshes_;
+    ActivePairs& a = active_;
+    a.first_pair.assign(n + 1, 0);
+    a.max_span = 0;
     if (n == 0) {
         pairs_.clear();
         es_N_.clear();
-        first_disc_.clear();
-        second_disc_.clear();
-        first_pair_.assign(1, 0);
-        max_span_ = 0;
+        for (auto* v : {&a.first_disc, &a.second_disc, &a.intact}) v->clear();
+        a.pairs.clear();
+        a.es_N.clear();
+        a.listed.clear();
         r_max_m_ = 0.0;
         return;
     }
@@ -87,7 +258,9 @@ void NeighbourList::rebuild(const Discs& d) {
 
     // Each thread lists the pairs of a range of first discs; the ranges, one
     // after the other, are the list sorted by (i, j) whatever the threads.
-    // Then each copies its part into place and indexes it.
+    // Then each copies its part into place: straight into the active pairs
+    // where every listed pair is active, else into the listed pairs, of which
+    // the active ones are then chosen.
     found_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     std::vector<std::size_t>& offsets = part_offsets_;
 #pragma omp parallel
@@ -96,45 +269,71 @@ void NeighbourList::rebuild(const Discs& d) {
         const auto thread = static_cast<std::size_t>(omp_get_thread_num());
         const std::size_t first = n * thread / threads, end = n * (thread + 1) / threads;
         FoundPairs& mine = found_[thread];
-        find_pairs(d, grid, first, end, mine);
+        find_pairs(d, grid, bonds, first, end, mine);
 #pragma omp barrier
 #pragma omp single
         {
             offsets.assign(threads + 1, 0);
-            for (std::size_t t = 0; t < threads; ++t) offsets[t + 1] = offsets[t] + found_[t].pairs.size();
+            std::size_t active = 0;
+            for (std::size_t t = 0; t < threads; ++t) {
+                offsets[t + 1] = offsets[t] + found_[t].pairs.size();
+                active += found_[t].active;
+            }
             const std::size_t total = offsets[threads];
-            resize_with_room(scratch_, total);
-            resize_with_room(scratch_es_N_, total);
-            resize_with_room(first_disc_, total);
-            resize_with_room(second_disc_, total);
-            first_pair_.resize(n + 1);
-            first_pair_[n] = total;
-        }
-        std::size_t p = offsets[thread];
-        mine.max_span = 0;
-        for (std::size_t i = first, q = 0; i < end; ++i) {
-            first_pair_[i] = p;
-            for (; q < mine.pairs.size() && static_cast<std::size_t>(mine.pairs[q].i) == i; ++q, ++p) {
-                const PairEntry& e = mine.pairs[q];
-                scratch_[p] = e;
-                scratch_es_N_[p] = mine.es_N[q];
-                first_disc_[p] = e.i, second_disc_[p] = e.j;
-                mine.max_span = std::max(mine.max_span, static_cast<std::size_t>(e.j - e.i));
+            filtering_ = worth_filtering(active, total);
+            if (filtering_) {
+                resize_with_room(scratch_, total);
+                resize_with_room(scratch_es_N_, total);
+                resize_with_room(active_flag_, total);
+                resize_with_room(intact_flag_, total);
+            } else {
+                resize_with_room(a.pairs, total);
+                resize_with_room(a.es_N, total);
+                for (auto* v : {&a.first_disc, &a.second_disc, &a.intact}) resize_with_room(*v, total);
+                a.first_pair[n] = total;
             }
         }
+        std::size_t p = offsets[thread], span = 0;
+        if (filtering_) {
+            std::copy(mine.pairs.begin(), mine.pairs.end(), scratch_.begin() + static_cast<std::ptrdiff_t>(p));
+            std::copy(mine.es_N.begin(), mine.es_N.end(), scratch_es_N_.begin() + static_cast<std::ptrdiff_t>(p));
+            std::copy(mine.active_flag.begin(), mine.active_flag.end(), active_flag_.begin() + static_cast<std::ptrdiff_t>(p));
+            std::copy(mine.intact_flag.begin(), mine.intact_flag.end(), intact_flag_.begin() + static_cast<std::ptrdiff_t>(p));
+        } else {
+            for (std::size_t i = first, q = 0; i < end; ++i) {
+                a.first_pair[i] = p;
+                for (; q < mine.pairs.size() && static_cast<std::size_t>(mine.pairs[q].i) == i; ++q, ++p) {
+                    const PairEntry& e = mine.pairs[q];
+                    a.pairs[p] = e;
+                    a.es_N[p] = mine.es_N[q];
+                    a.intact[p] = mine.intact_flag[q];
+                    a.first_disc[p] = e.i, a.second_disc[p] = e.j;
+                    span = std::max(span, static_cast<std::size_t>(e.j - e.i));
+                }
+            }
+        }
+#pragma omp critical
+        a.max_span = std::max(a.max_span, span);
     }
-    pairs_.swap(scratch_);
-    es_N_.swap(scratch_es_N_);
-    max_span_ = 0;
-    for (std::size_t t = 0; t + 1 < offsets.size(); ++t) max_span_ = std::max(max_span_, found_[t].max_span);
+    if (filtering_) {
+        pairs_.swap(scratch_);
+        es_N_.swap(scratch_es_N_);
+        --refreshes_;  // counted once
+        choose_active(d, false);
+    } else {
+        listed_in_active_ = true;  // the listed pairs are the active ones, in place
+    }
 }
 
 // The pairs whose first disc is in [first, end), sorted by (i, j), each with
-// the history it had in the previous list.
-void NeighbourList::find_pairs(const Discs& d, const Grid& grid, std::size_t first, std::size_t end,
-                               FoundPairs& out) const {
+// the history it had in the previous list, and whether it is active.
+void NeighbourList::find_pairs(const Discs& d, const Grid& grid, const BondState& bonds, std::size_t first,
+                               std::size_t end, FoundPairs& out) const {
     out.pairs.clear();
     out.es_N.clear();
+    out.active_flag.clear();
+    out.intact_flag.clear();
+    out.active = 0;
     // Cursor into the previous list, sorted the same way.
     std::size_t old = static_cast<std::size_t>(
         std::lower_bound(pairs_.begin(), pairs_.end(), static_cast<std::int32_t>(first),
@@ -142,7 +341,7 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, std::size_t fir
         pairs_.begin());
     const double *x = d.x_m.data(), *y = d.y_m.data(), *r = d.r_m.data();
     const std::int32_t *cell_start = cell_start_.data(), *cell_discs = cell_discs_.data();
-    const double skin_m = skin_m_;
+    const double skin_m = skin_m_, active_skin_m = active_skin_m_;
     std::size_t most_in_cells = 0;  // candidates' room: the discs of any nine cells, and a vector's spare
     for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c)
         most_in_cells = std::max(most_in_cells, static_cast<std::size_t>(cell_start[c + 1] - cell_start[c]));
@@ -207,8 +406,14 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, std::size_t fir
                 entry.bond = pairs_[old].bond;
                 es_N = es_N_[old];
             }
+            const double dx = x[j] - xi, dy = y[j] - yi, active_cutoff = ri + r[j] + active_skin_m;
+            const bool intact = bonds.intact(entry.bond);
+            const bool active = intact | (es_N != 0.0) | (dx * dx + dy * dy < active_cutoff * active_cutoff);
             out.pairs.push_back(entry);
             out.es_N.push_back(es_N);
+            out.intact_flag.push_back(intact);
+            out.active_flag.push_back(active);
+            out.active += active;
         }
     }
 }

@@ -38,6 +38,11 @@ double skin_for(const Discs& discs) {
     if (discs.size() == 0) return 1e-3;
     return *std::min_element(discs.r_m.begin(), discs.r_m.end());
 }
+
+// The active pairs' skin, as a share of the skin (neighbour_list.hpp). On
+// the loose scaling beds a tenth of the skin steps 1.4 times as fast as a
+// quarter (fewer active pairs, more refreshes), and a twentieth no faster.
+constexpr double kActiveSkinShare = 0.1;
 }  // namespace
 
 ReferenceEngine::ReferenceEngine(const Scenario& scenario, World world)
@@ -49,7 +54,7 @@ ReferenceEngine::ReferenceEngine(const Scenario& scenario, World world)
       gravity_m_per_s2_(scenario.run.gravity_m_per_s2),
       global_damping_per_s_(scenario.run.global_damping_per_s),
       implicit_damping_(scenario.contact.damping == DampingScheme::implicit_per_disc),
-      list_(skin_for(world_.discs)),
+      list_(skin_for(world_.discs), kActiveSkinShare * skin_for(world_.discs)),
       rigid_(skin_for(world_.discs)) {
     restore_friction();
     const std::size_t n = world_.discs.size();
@@ -73,33 +78,20 @@ void ReferenceEngine::restore_friction() {
 }
 
 void ReferenceEngine::link_bonds_to_pairs() {
-    // Bonds are installed from a list sorted by (i, j), so one merge pass finds them.
-    auto& pairs = list_.pairs();
-    const bonds::BondTable& table = world_.bonds;
-    std::size_t p = 0;
-    for (std::size_t b = 0; b < table.size(); ++b) {
-        const std::int32_t i = table.first(b), j = table.second(b);
-        while (p < pairs.size() && (pairs[p].i < i || (pairs[p].i == i && pairs[p].j < j))) ++p;
-        if (p < pairs.size() && pairs[p].i == i && pairs[p].j == j) pairs[p].bond = static_cast<std::int32_t>(b);
-    }
-    find_intact_pairs();
+    list_.link_bonds(world_.discs, world_.bonds);
+    active_pairs_changed();
 }
 
-void ReferenceEngine::find_intact_pairs() {
-    const auto& pairs = list_.pairs();
-    resize_with_room(pair_intact_, pairs.size());
-    const auto n = static_cast<std::ptrdiff_t>(pairs.size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t p = 0; p < n; ++p)
-        pair_intact_[p] = pairs[p].bond >= 0 && world_.bonds.intact(pairs[p].bond);
+void ReferenceEngine::active_pairs_changed() {
+    kept_.resize(list_.pairs().size());
+    incidence_.rebuild(list_, world_.discs.size(), kMoveBlock);
 }
 
 void ReferenceEngine::update_neighbours(bool force) {
     const Discs& d = world_.discs;
-    if (list_.update(d, force, worst_move_sq_m2_)) {
-        kept_.resize(list_.pairs().size());
-        incidence_.rebuild(list_, d.size(), kMoveBlock);
-        find_intact_pairs();
+    const NeighbourList::Update change = list_.update(d, force, worst_move_sq_m2_, &world_.bonds);
+    if (change != NeighbourList::Update::none) active_pairs_changed();
+    if (change == NeighbourList::Update::rebuilt) {
         rigid_.rebuild(scenario_.bin, d, world_.tools, wall_es_, tool_es_);
     } else if (rigid_.tools_moved_too_far(world_.tools)) {
         rigid_.rebuild_tools(d, world_.tools, tool_es_);
@@ -215,7 +207,7 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
         }
         open_up_to(block_end + span);
         const std::size_t block_pair = list_.first_pair(block), end_pair = list_.first_pair(block_end);
-        evaluate_pair_block(soil_, dt_s_, records, pair_intact_.data(), list_, block_pair, end_pair, end,
+        evaluate_pair_block(soil_, dt_s_, records, list_.intact().data(), list_, block_pair, end_pair, end,
                             thread + 1 < team ? kept : nullptr, ring, results);
         tally_block_pairs(block_pair, end_pair, results, tally);
         open_block_loads(d, block, block_end, gravity_m_per_s2_, global_damping_per_s_, loads);
@@ -250,7 +242,7 @@ void ReferenceEngine::tally_block_pairs(std::size_t block_pair, std::size_t end_
 void ReferenceEngine::keep_pairs(const std::int32_t* pairs, std::size_t m, PairBlock& results, PairRing& ring,
                                  ThreadTally& tally) {
     if (m == 0) return;
-    evaluate_listed_pairs(soil_, dt_s_, world_.discs, pair_intact_.data(), list_, pairs, m, results);
+    evaluate_listed_pairs(soil_, dt_s_, world_.discs, list_.intact().data(), list_, pairs, m, results);
     tally.touching_pairs += static_cast<std::size_t>(results.touching_pairs);
     std::vector<double>* kept[kPairFields] = {&kept_.nx,   &kept_.ny,          &kept_.fn_N,
                                               &kept_.fs_N, &kept_.cn_Ns_per_m, &kept_.cs_Ns_per_m};
@@ -272,7 +264,7 @@ void ReferenceEngine::record_failures() {
         world_.touching_pairs += tally.touching_pairs;
         for (const ThreadTally::Failure& f : tally.failures) {
             world_.bonds.record_failure(f.bond, f.mode, world_.time_s);
-            pair_intact_[f.pair] = 0;
+            list_.intact()[f.pair] = 0;
         }
     }
 }
@@ -317,7 +309,7 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
 // The semi-implicit update of discs [first, end) (a block) from their complete
 // loads, several discs at a time; the update has no branch. Each lane does the
 // scalar operations in the scalar order, so the bits are the same. Returns the
-// largest squared move of these discs since the pair list's build.
+// largest squared move of these discs since the active pairs' refresh.
 double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const BlockLoads& loads) {
     const std::size_t n = end - first, o = first - loads.base;
     const double *fx = loads.fx_N + o, *fy = loads.fy_N + o, *torque = loads.torque_Nm + o;
@@ -332,7 +324,7 @@ double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const Blo
     std::copy_n(fx, n, d.fx_N.data() + first);
     std::copy_n(fy, n, d.fy_N.data() + first);
     std::copy_n(torque, n, d.torque_Nm.data() + first);
-    const double *x0 = list_.x_at_build() + first, *y0 = list_.y_at_build() + first;
+    const double *x0 = list_.x_at_refresh() + first, *y0 = list_.y_at_refresh() + first;
     const double dt = dt_s_;
     double worst_sq = 0.0;
     // The held flags widened first: bytes in the loop below would make GCC run it 64 discs at a time, and spill.
@@ -384,10 +376,10 @@ std::size_t ReferenceEngine::install_bonds(double min_overlap_m) {
         if (d.r_m[pair.i] + d.r_m[pair.j] - dist > min_overlap_m) {
             pair.bond = world_.bonds.install(pair.i, pair.j);
             list_.springs_N()[p] = 0.0;  // a new bond starts unstressed in shear
+            list_.intact()[p] = 1;
             ++installed;
         }
     }
-    find_intact_pairs();
     return installed;
 }
 
@@ -403,14 +395,15 @@ double ReferenceEngine::max_overlap_m() {
 }
 
 nlohmann::json ReferenceEngine::details() const {
-    return {{"neighbour_list_builds", list_.builds()}, {"tool_list_builds", rigid_.tool_builds()},
-            {"listed_pairs", list_.pairs().size()},
+    return {{"neighbour_list_builds", list_.builds()}, {"active_pair_refreshes", list_.refreshes()},
+            {"tool_list_builds", rigid_.tool_builds()}, {"listed_pairs", list_.listed_pairs().size()},
+            {"active_pairs", list_.pairs().size()},
             {"thread_first_discs", [&] {
                  std::vector<std::size_t> first;
                  for (std::size_t t = 0; t < split_.threads(); ++t) first.push_back(split_.first(t));
                  return first;
              }()},
-            {"verlet_skin_m", list_.skin_m()},
+            {"verlet_skin_m", list_.skin_m()}, {"active_skin_m", list_.active_skin_m()},
             {"damping_scheme", implicit_damping_ ? "implicit_per_disc" : "explicit_paper"}};
 }
 

@@ -52,7 +52,8 @@ public:
     void restore_friction();
 
     // The special cycle (section 2.3): joins every pair that overlaps by more
-    // than `min_overlap_m`; returns the number of bonds installed.
+    // than `min_overlap_m` (>= 0: such pairs touch, so they are all active
+    // pairs); returns the number of bonds installed.
     std::size_t install_bonds(double min_overlap_m = 0.0);
     // Largest disc-disc overlap right now, m.
     double max_overlap_m();
@@ -80,7 +81,7 @@ private:
     void record_failures();
     void sum_tool_loads();
     void link_bonds_to_pairs();
-    void find_intact_pairs();
+    void active_pairs_changed();  // the per-pair arrays laid out again
 
     const Scenario& scenario_;
     World world_;
@@ -132,7 +133,6 @@ private:
     std::vector<PairRing> pair_rings_;
     std::vector<BlockLoads> block_loads_;
     std::vector<DiscRecords> disc_records_;
-    std::vector<std::int32_t> pair_intact_;  // 1 while listed pair p's bond holds
     // Tangential spring history of disc-wall and disc-tool contacts, [surface][disc].
     std::vector<std::vector<double>> wall_es_, tool_es_;
 };

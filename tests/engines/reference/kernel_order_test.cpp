@@ -32,6 +32,19 @@ const World& bonded_bed() {
     return w;
 }
 
+// The same discs shrunk to 80% of their radii, without bonds: most listed
+// pairs are apart, so the kernel sweeps only its active pairs
+// (neighbour_list.hpp), chosen again as the discs fall together.
+const World& loose_bed() {
+    static const World w = [] {
+        World loose = bonded_bed();
+        loose.bonds = bonds::BondTable{};
+        for (double& r : loose.discs.r_m) r *= 0.8;
+        return loose;
+    }();
+    return w;
+}
+
 // The plain serial step, O(N^2) over pairs, with the shared law path.
 class BruteForceStepper {
 public:
@@ -154,4 +167,23 @@ TEST_CASE("the reference kernel gives the same bits on 1, 2, 3 and 8 threads, an
         require_same_state(run(threads, false), one);
     }
     require_same_state(run(8, true), one);
+}
+
+TEST_CASE("in a loose bed, where the kernel sweeps fewer pairs than it lists, it steps bit for bit as the plain loop",
+          "[reference]") {
+    BruteForceStepper plain(small_bin(), loose_bed());
+    for (int k = 0; k < kSteps; ++k) plain.step();
+    for (const int threads : {1, 3}) {
+        INFO(threads << " threads");
+        omp_set_num_threads(threads);
+        reference::ReferenceEngine engine(small_bin(), loose_bed());
+        for (int k = 0; k < kSteps; ++k) engine.step();
+        omp_set_num_threads(1);
+        const nlohmann::json details = engine.details();
+        REQUIRE(details["active_pairs"].get<std::size_t>() < details["listed_pairs"].get<std::size_t>());
+        // Refreshed between rebuilds (each rebuild counts one).
+        REQUIRE(details["active_pair_refreshes"].get<int>() > details["neighbour_list_builds"].get<int>() + 2);
+        REQUIRE(engine.world().touching_pairs > 0);
+        require_same_state(engine.world(), plain.world());
+    }
 }
