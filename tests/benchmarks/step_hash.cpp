@@ -5,7 +5,9 @@
 // Steps the reference engine STEPS times on THREADS threads from the
 // scenario's settled bed, and prints the wall time, the particle-steps per
 // second and a hash of every disc's x and vy after the last step: two builds
-// that give the same hash stepped the same bits. Settling the paper bed takes
+// that give the same hash stepped the same bits. With SOILBIN_DETAILS set in
+// the environment it also prints the engine's details (summary.json's
+// engine_details) on stderr. Settling the paper bed takes
 // seconds, so BED_FILE keeps it: written on the first run, read on the next
 // (a raw dump for this tool only, of the same scenario; delete it when the
 // scenario or the packing changes). docs/performance.md shows how to
