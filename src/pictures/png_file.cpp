@@ -1,8 +1,9 @@
 #include "pictures/png_file.hpp"
 
+#include <cerrno>
 #include <csetjmp>
 #include <cstdio>
-#include <cstring>
+#include <system_error>
 
 #include <png.h>
 
@@ -27,7 +28,11 @@ bool write_rows(FILE* file, cairo_surface_t* surface, Failure& failure) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &failure, on_error, on_warning);
     if (!png) return false;
     png_infop info = png_create_info_struct(png);
-    if (!info || setjmp(png_jmpbuf(png))) {
+    if (!info) {
+        png_destroy_write_struct(&png, nullptr);
+        return false;
+    }
+    if (setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
         return false;
     }
@@ -57,7 +62,7 @@ std::string write_png(cairo_surface_t* surface, const std::string& path) {
     if (cairo_image_surface_get_format(surface) != CAIRO_FORMAT_RGB24) return "not an RGB24 image";
     cairo_surface_flush(surface);
     FILE* file = std::fopen(path.c_str(), "wb");
-    if (!file) return std::strerror(errno);
+    if (!file) return std::generic_category().message(errno);  // strerror is not safe on two threads
     Failure failure;
     const bool written = write_rows(file, surface, failure);
     const bool closed = std::fclose(file) == 0;

@@ -17,13 +17,11 @@ namespace soilbin::reference {
 // table says so; read without a branch (a pair without a bond reads bond 0,
 // or a stand-in where the table is empty).
 struct NeighbourList::BondState {
+    static constexpr bonds::FailureMode kNoTable[1] = {bonds::FailureMode::none};
     const bonds::FailureMode* modes;
     bool every_bond_holds;
-    bonds::FailureMode none = bonds::FailureMode::none;
     explicit BondState(const bonds::BondTable* table)
-        : modes(table && table->size() > 0 ? table->modes() : &none), every_bond_holds(!table) {
-        if (!(table && table->size() > 0)) modes = &none;
-    }
+        : modes(table && table->size() > 0 ? table->modes() : kNoTable), every_bond_holds(!table) {}
     bool intact(std::int32_t bond) const {
         const bool has_bond = bond >= 0;
         return has_bond & (every_bond_holds | (modes[has_bond ? bond : 0] == bonds::FailureMode::none));
@@ -33,8 +31,8 @@ struct NeighbourList::BondState {
 void NeighbourList::reset() {
     pairs_.clear();
     es_N_.clear();
-    x_at_build_.clear();
-    x_at_refresh_.clear();
+    for (auto* v : {&x_at_build_, &y_at_build_, &x_at_refresh_, &y_at_refresh_}) v->clear();
+    moved_at_refresh_m_ = 0.0;
     active_ = ActivePairs{};
     listed_in_active_ = false;
     filtering_ = true;
@@ -49,13 +47,11 @@ NeighbourList::Update NeighbourList::update(const Discs& discs, bool force, doub
     };
     if (force || discs.size() != x_at_build_.size()) return rebuild_all();
     const double moved_m = std::sqrt(worst_move_sq_m2 < 0.0 ? this->worst_move_sq_m2(discs) : worst_move_sq_m2);
-    // No disc has moved more than this since the build: some may have moved
-    // half the skin, which only a scan can tell.
-    if (moved_at_refresh_m_ + moved_m > 0.5 * skin_m_) {
-        if (moved_since_build_sq_m2(discs) > 0.25 * skin_m_ * skin_m_) return rebuild_all();
-    } else if (!filtering_ || moved_m <= 0.5 * active_skin_m_) {
-        return Update::none;
-    }
+    // No disc has moved farther than this since the build, and the bound
+    // exceeds the largest move by at most what the discs moved between the
+    // refreshes since: half the active skin.
+    if (moved_at_refresh_m_ + moved_m > 0.5 * skin_m_) return rebuild_all();
+    if (!filtering_ || moved_m <= 0.5 * active_skin_m_) return Update::none;
     keep_active_history();
     flag_pairs(discs, BondState(bonds));
     choose_active(discs, false);
@@ -63,6 +59,7 @@ NeighbourList::Update NeighbourList::update(const Discs& discs, bool force, doub
 }
 
 void NeighbourList::link_bonds(const Discs& discs, const bonds::BondTable& table) {
+    if (discs.size() != x_at_build_.size()) update(discs, true, -1.0, &table);
     keep_active_history();
     std::size_t p = 0;
     for (std::size_t b = 0; b < table.size(); ++b) {
@@ -76,10 +73,6 @@ void NeighbourList::link_bonds(const Discs& discs, const bonds::BondTable& table
 
 double NeighbourList::worst_move_sq_m2(const Discs& d) const {
     return largest_move_sq_m2(d, x_at_refresh_.data(), y_at_refresh_.data(), 0, d.size());
-}
-
-double NeighbourList::moved_since_build_sq_m2(const Discs& d) const {
-    return largest_move_sq_m2(d, x_at_build_.data(), y_at_build_.data(), 0, d.size());
 }
 
 double NeighbourList::largest_move_sq_m2(const Discs& d, const double* x0, const double* y0, std::size_t first,

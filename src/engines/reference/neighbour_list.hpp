@@ -11,7 +11,9 @@
 // intact bond, a tangential spring not zero, or closer than r_i + r_j +
 // active skin. A listed pair left out is apart and unbonded until some disc
 // has moved half the active skin, when the active pairs are chosen again from
-// the listed ones (a refresh, cheaper than a rebuild). Such a pair would add
+// the listed ones (a refresh, cheaper than a rebuild). The list is rebuilt
+// once the move at the last refresh (since the build) plus the move since
+// may pass half the skin: at most half the active skin early. Such a pair would add
 // nothing (its law gives zero forces and a zero spring), so sweeping the
 // active pairs gives the bits of sweeping them all.
 //
@@ -55,7 +57,8 @@ public:
     Update update(const Discs& discs, bool force = false, double worst_move_sq_m2 = -1.0,
                   const bonds::BondTable* bonds = nullptr);
     // Gives each listed pair (i, j) that the table joins its bond (the table
-    // sorted by (i, j), as bonds are installed), then refreshes.
+    // sorted by (i, j), as bonds are installed), then refreshes (after a
+    // rebuild, where the list is not of these discs).
     void link_bonds(const Discs& discs, const bonds::BondTable& bonds);
     // Where the discs were at the last refresh (every rebuild refreshes), m.
     const double* x_at_refresh() const { return x_at_refresh_.data(); }
@@ -106,7 +109,7 @@ private:
     struct ActivePairs {
         std::vector<PairEntry> pairs;
         std::vector<double> es_N;
-        std::vector<std::size_t> first_pair;
+        std::vector<std::size_t> first_pair = std::vector<std::size_t>(1, 0);  // no discs yet
         std::vector<std::int32_t> first_disc, second_disc;
         std::vector<std::int32_t> intact;
         std::vector<std::size_t> listed;  // the listed pair behind each (while filtering)
@@ -127,7 +130,6 @@ private:
     void choose_active(const Discs& discs, bool may_stop_filtering);
     std::size_t first_listed(std::size_t k) const;  // the first listed pair of disc k or after
     double worst_move_sq_m2(const Discs& discs) const;  // since the last refresh
-    double moved_since_build_sq_m2(const Discs& discs) const;
     static double largest_move_sq_m2(const Discs& d, const double* x0, const double* y0, std::size_t first,
                                      std::size_t end);
 
@@ -136,7 +138,7 @@ private:
     std::vector<double> es_N_, scratch_es_N_;
     std::vector<double> x_at_build_, y_at_build_, x_at_refresh_, y_at_refresh_;
     // The largest move of any disc between the last build and the last refresh, m.
-    double moved_at_refresh_m_ = 0.0;
+    double moved_at_refresh_m_ = 0.0;  // at the last refresh, since the build
     bool filtering_ = true;
     bool listed_in_active_ = false;  // where not filtering: the listed pairs sit in active_, not in pairs_
     ActivePairs active_;

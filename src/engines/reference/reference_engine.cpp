@@ -90,7 +90,10 @@ void ReferenceEngine::active_pairs_changed() {
 void ReferenceEngine::update_neighbours(bool force) {
     const Discs& d = world_.discs;
     const NeighbourList::Update change = list_.update(d, force, worst_move_sq_m2_, &world_.bonds);
-    if (change != NeighbourList::Update::none) active_pairs_changed();
+    if (change != NeighbourList::Update::none) {
+        active_pairs_changed();
+        worst_move_sq_m2_ = 0.0;  // the discs are where the list was refreshed
+    }
     if (change == NeighbourList::Update::rebuilt) {
         rigid_.rebuild(scenario_.bin, d, world_.tools, wall_es_, tool_es_);
     } else if (rigid_.tools_moved_too_far(world_.tools)) {

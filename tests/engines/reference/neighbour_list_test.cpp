@@ -82,41 +82,60 @@ TEST_CASE("a pair with an intact bond or a spring stays active however far apart
     NeighbourList list(0.005, 0.0002);
     list.update(d, true);
     REQUIRE(list.filtering());
-    // Two listed pairs apart by more than the active skin: one bonded, one with a spring.
     const auto apart = [&](const PairEntry& e) {
         return length(d.position(e.j) - d.position(e.i)) > d.r_m[e.i] + d.r_m[e.j] + 0.0002;
     };
-    std::vector<std::pair<int, int>> far;
-    for (const PairEntry& e : list.listed_pairs())
-        if (apart(e) && far.size() < 2) far.push_back({e.i, e.j});
-    REQUIRE(far.size() == 2);
-    bonds::BondTable table;
-    table.install(far[0].first, far[0].second);
-    list.link_bonds(d, table);
     const auto active_index = [&](std::pair<int, int> ij) -> std::ptrdiff_t {
         for (std::size_t p = 0; p < list.pairs().size(); ++p)
             if (list.pairs()[p].i == ij.first && list.pairs()[p].j == ij.second) return std::ptrdiff_t(p);
         return -1;
     };
-    const std::ptrdiff_t bonded = active_index(far[0]);
-    REQUIRE(bonded >= 0);
-    CHECK(list.intact()[std::size_t(bonded)] == 1);
-    CHECK(active_index(far[1]) < 0);
-    // Give the bonded pair a spring, and force a rebuild: both carry over, and it stays active.
-    list.springs_N()[std::size_t(bonded)] = 0.5;
-    list.update(d, true, -1.0, &table);
-    const std::ptrdiff_t again = active_index(far[0]);
-    REQUIRE(again >= 0);
-    CHECK(list.springs_N()[std::size_t(again)] == 0.5);
-    CHECK(list.pairs()[std::size_t(again)].bond == 0);
-    // Broken, but with its spring: still active. Spring gone too: left out.
+    // A listed pair apart by more than the active skin, and an active one that touches nearly.
+    std::pair<int, int> far{-1, -1}, near{-1, -1};
+    for (const PairEntry& e : list.listed_pairs())
+        if (apart(e) && far.first < 0) far = {e.i, e.j};
+    REQUIRE(far.first >= 0);
+    REQUIRE(!list.pairs().empty());
+    near = {list.pairs()[0].i, list.pairs()[0].j};
+    REQUIRE(active_index(far) < 0);
+    bonds::BondTable table;
+    table.install(far.first, far.second);
+    list.link_bonds(d, table);
+    REQUIRE(active_index(far) >= 0);
+    CHECK(list.intact()[std::size_t(active_index(far))] == 1);
+    // Moving another disc past half the active skin refreshes without a rebuild.
+    const int mover = far.first == 7 || far.second == 7 || near.first == 7 || near.second == 7 ? 8 : 7;
+    const auto refresh = [&] {
+        d.x_m[std::size_t(mover)] += 0.00015;
+        return list.update(d, false, -1.0, &table);
+    };
+    // The bond breaks with its spring stretched: still active across refreshes and a rebuild.
+    list.springs_N()[std::size_t(active_index(far))] = 0.5;
     table.record_failure(0, bonds::FailureMode::tensile, 0.0);
+    REQUIRE(refresh() == NeighbourList::Update::refreshed);
+    REQUIRE(active_index(far) >= 0);
+    CHECK(list.intact()[std::size_t(active_index(far))] == 0);
+    CHECK(list.springs_N()[std::size_t(active_index(far))] == 0.5);
     list.update(d, true, -1.0, &table);
-    REQUIRE(active_index(far[0]) >= 0);
-    CHECK(list.intact()[std::size_t(active_index(far[0]))] == 0);
-    list.springs_N()[std::size_t(active_index(far[0]))] = 0.0;
+    REQUIRE(active_index(far) >= 0);
+    CHECK(list.springs_N()[std::size_t(active_index(far))] == 0.5);
+    CHECK(list.pairs()[std::size_t(active_index(far))].bond == 0);
+    // Its spring gone (as the law clears it once the pair is apart): left out at the next refresh.
+    list.springs_N()[std::size_t(active_index(far))] = 0.0;
+    REQUIRE(refresh() == NeighbourList::Update::refreshed);
+    CHECK(active_index(far) < 0);
+    // A bond installed on an active pair (as install_bonds does) survives refreshes and rebuilds.
+    const std::int32_t b = table.install(near.first, near.second);
+    list.pairs()[std::size_t(active_index(near))].bond = b;
+    list.intact()[std::size_t(active_index(near))] = 1;
+    REQUIRE(refresh() == NeighbourList::Update::refreshed);
+    REQUIRE(active_index(near) >= 0);
+    CHECK(list.pairs()[std::size_t(active_index(near))].bond == b);
+    CHECK(list.intact()[std::size_t(active_index(near))] == 1);
     list.update(d, true, -1.0, &table);
-    CHECK(active_index(far[0]) < 0);
+    REQUIRE(active_index(near) >= 0);
+    CHECK(list.pairs()[std::size_t(active_index(near))].bond == b);
+    CHECK(list.intact()[std::size_t(active_index(near))] == 1);
 }
 
 TEST_CASE("in a dense bed every listed pair is active: leaving out so few would not pay", "[neighbours]") {
