@@ -28,6 +28,14 @@ struct NeighbourList::BondState {
     }
 };
 
+namespace {
+// A listed pair's place among the active ones (neighbour_list.hpp): its bond
+// holds, it has a spring, or it is within the active skin of touching.
+inline bool may_act(bool intact, double es_N, double dx_m, double dy_m, double active_cutoff_m) {
+    return intact | (es_N != 0.0) | (dx_m * dx_m + dy_m * dy_m < active_cutoff_m * active_cutoff_m);
+}
+}  // namespace
+
 void NeighbourList::reset() {
     pairs_.clear();
     es_N_.clear();
@@ -124,8 +132,7 @@ void NeighbourList::flag_pairs(const Discs& d, const BondState& bonds) {
         const double dx = x[j] - x[i], dy = y[j] - y[i], cutoff = r[i] + r[j] + active_skin_m;
         const bool intact = bonds.intact(e.bond);
         intact_flag_[static_cast<std::size_t>(p)] = intact;
-        active_flag_[static_cast<std::size_t>(p)] =
-            intact | (es_N_[static_cast<std::size_t>(p)] != 0.0) | (dx * dx + dy * dy < cutoff * cutoff);
+        active_flag_[static_cast<std::size_t>(p)] = may_act(intact, es_N_[static_cast<std::size_t>(p)], dx, dy, cutoff);
     }
 }
 
@@ -207,7 +214,6 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
     x_at_refresh_ = d.x_m;
     y_at_refresh_ = d.y_m;
     moved_at_refresh_m_ = 0.0;
-    ++refreshes_;
     ActivePairs& a = active_;
     a.first_pair.assign(n + 1, 0);
     a.max_span = 0;
@@ -219,6 +225,7 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
         a.es_N.clear();
         a.listed.clear();
         r_max_m_ = 0.0;
+        ++refreshes_;
         return;
     }
 
@@ -311,10 +318,10 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
     if (filtering_) {
         pairs_.swap(scratch_);
         es_N_.swap(scratch_es_N_);
-        --refreshes_;  // counted once
         choose_active(d, false);
     } else {
         listed_in_active_ = true;  // the listed pairs are the active ones, in place
+        ++refreshes_;
     }
 }
 
@@ -401,7 +408,7 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, const BondState
             }
             const double dx = x[j] - xi, dy = y[j] - yi, active_cutoff = ri + r[j] + active_skin_m;
             const bool intact = bonds.intact(entry.bond);
-            const bool active = intact | (es_N != 0.0) | (dx * dx + dy * dy < active_cutoff * active_cutoff);
+            const bool active = may_act(intact, es_N, dx, dy, active_cutoff);
             out.pairs.push_back(entry);
             out.es_N.push_back(es_N);
             out.intact_flag.push_back(intact);
