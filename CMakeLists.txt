@@ -173,6 +173,7 @@ if(SOILBIN_TESTS)
     tests/pictures/plot_test.cpp
     tests/pictures/surface_profile_test.cpp
     tests/pictures/render_test.cpp
+    tests/pictures/png_file_test.cpp
     tests/pictures/overlays_test.cpp
     tests/metrics/failure_zone_test.cpp
     tests/metrics/plane_angle_test.cpp
