@@ -11,11 +11,11 @@
 // intact bond, a tangential spring not zero, or closer than r_i + r_j +
 // active skin. A listed pair left out is apart and unbonded until some disc
 // has moved half the active skin, when the active pairs are chosen again from
-// the listed ones (a refresh, cheaper than a rebuild). The list is rebuilt
-// once the move at the last refresh (since the build) plus the move since
-// may pass half the skin: at most half the active skin early. Such a pair would add
-// nothing (its law gives zero forces and a zero spring), so sweeping the
-// active pairs gives the bits of sweeping them all.
+// the listed ones (a refresh, cheaper than a rebuild). Until then it would
+// add nothing (its law gives zero forces and a zero spring), so sweeping the
+// active pairs gives the bits of sweeping them all. The list is rebuilt once
+// the largest move at the last refresh (since the build) plus the largest
+// move since may pass half the skin: at most half the active skin early.
 //
 // Refreshing pays only where it leaves many pairs out: in a loose bed, where
 // most listed pairs are apart (the scaling beds keep 15-19% of them, with
@@ -138,7 +138,7 @@ private:
     std::vector<double> es_N_, scratch_es_N_;
     std::vector<double> x_at_build_, y_at_build_, x_at_refresh_, y_at_refresh_;
     // The largest move of any disc between the last build and the last refresh, m.
-    double moved_at_refresh_m_ = 0.0;  // at the last refresh, since the build
+    double moved_at_refresh_m_ = 0.0;
     bool filtering_ = true;
     bool listed_in_active_ = false;  // where not filtering: the listed pairs sit in active_, not in pairs_
     ActivePairs active_;
