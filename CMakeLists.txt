@@ -112,8 +112,13 @@ set(SOILBIN_KERNEL_SOURCES src/engines/reference/reference_engine.cpp src/engine
     src/engines/reference/pair_incidence.cpp src/engines/reference/pair_sums.cpp
     src/engines/reference/rigid_neighbours.cpp src/engines/common/disc_loads.cpp)
 set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno)
+# GCC tunes recent Intel CPUs to vectorise with 256-bit registers even where
+# they have AVX-512; the kernels' loops over pairs and discs run 13% faster
+# with 512 (docs/performance.md), with the same bits (lane by lane, the same
+# scalar operations).
 if(SOILBIN_NATIVE)
-  set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -march=native)
+  set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -march=native
+               -mprefer-vector-width=512)
 endif()
 # The viewer's page (src/viewer/page/) compiled in as string constants; editing
 # a page file re-runs CMake, which regenerates the header.
