@@ -103,6 +103,7 @@ void add_group_pairs(const PairIncidence& incidence, const PairRing& ring, const
             _mm256_mask_mov_epi32(no_pair, listed, _mm256_mask_mov_epi32(own_slot, second, lower_slot));
         alignas(32) std::int32_t s[kLanes];
         _mm256_store_si256(reinterpret_cast<__m256i*>(s), slot);
+        asm volatile("" : "+m"(s));  // read back from memory, not extracted lane by lane (port 5)
         __m512d in[8], f[8];
         for (std::size_t l = 0; l < kLanes; ++l) in[l] = _mm512_load_pd(ring[static_cast<std::size_t>(s[l])].field);
         transpose8(in, f);
