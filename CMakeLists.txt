@@ -169,6 +169,7 @@ if(SOILBIN_TESTS)
     tests/engines/reference/thread_split_test.cpp
     tests/engines/reference/disc_records_test.cpp
     tests/engines/reference/pair_incidence_test.cpp
+    tests/engines/reference/rigid_neighbours_test.cpp
     tests/simulation/paper_scenarios_test.cpp
     tests/simulation/float_cases_test.cpp
     tests/cli/cli_test.cpp

@@ -1,6 +1,7 @@
 #include "geometry/rigid_surfaces.hpp"
 
 #include <algorithm>
+#include <bit>
 
 namespace soilbin {
 
@@ -10,16 +11,21 @@ std::array<SurfaceContact, kWallCount> wall_surfaces(const BinSettings& bin, Vec
             SurfaceContact{c.y + bin.depth_m, {0.0, -1.0}}};
 }
 
-std::optional<SurfaceContact> tool_surface(const Tool& tool, Vec2 centre_m, double radius_m) {
+std::optional<SurfaceContact> tool_surface(const Tool& tool, Vec2 centre_m, double radius_m,
+                                           std::uint64_t maybe_near) {
     std::optional<SurfaceContact> best;
-    const bool boxed = tool.piece_boxes_m.size() == tool.settings.pieces.size();
+    const std::size_t pieces = tool.settings.pieces.size();
+    const bool boxed = tool.piece_boxes_m.size() == pieces;
     const Vec2 nominal_centre = centre_m - tool.offset_m;
-    for (std::size_t k = 0; k < tool.settings.pieces.size(); ++k) {
-        if (boxed && !tool.piece_boxes_m[k].near(nominal_centre, radius_m)) continue;
-        const ConvexPiece& piece = tool.settings.pieces[k];
-        const SurfaceContact s = closest_surface(piece.vertices_m, tool.offset_m, centre_m);
+    const auto consider = [&](std::size_t k) {
+        if (boxed && !tool.piece_boxes_m[k].near(nominal_centre, radius_m)) return;
+        const SurfaceContact s = closest_surface(tool.settings.pieces[k].vertices_m, tool.offset_m, centre_m);
         if (s.gap_m < radius_m && (!best || s.gap_m < best->gap_m)) best = s;
-    }
+    };
+    // In ascending order either way, so that a tie goes to the same piece.
+    if (pieces < 64) maybe_near &= (std::uint64_t{1} << pieces) - 1;
+    for (; maybe_near != 0; maybe_near &= maybe_near - 1) consider(static_cast<std::size_t>(std::countr_zero(maybe_near)));
+    for (std::size_t k = 64; k < pieces; ++k) consider(k);
     return best;
 }
 

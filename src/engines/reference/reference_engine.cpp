@@ -297,7 +297,8 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
         const Tool& tool = world_.tools[t];
         const Vec2 c = d.position(k);
         const std::optional<SurfaceContact> s =
-            tool_boxes_[t].near(c, list_.largest_radius_m()) ? tool_surface(tool, c, r) : std::nullopt;
+            tool_boxes_[t].near(c, list_.largest_radius_m()) ? tool_surface(tool, c, r, rigid_.tool_pieces(t, slot))
+                                                             : std::nullopt;
         if (!s) {
             tool_es_[t][k] = 0.0;
             continue;

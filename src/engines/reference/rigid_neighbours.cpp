@@ -25,9 +25,11 @@ void RigidNeighbours::rebuild_tools(const Discs& d, const std::vector<Tool>& too
     // Refilled in place: a rebuild allocates nothing once the sizes settle.
     tool_slot_.resize(tools.size());
     tool_discs_.resize(tools.size());
+    tool_pieces_.resize(tools.size());
     for (std::size_t t = 0; t < tools.size(); ++t) {
         tool_slot_[t].assign(d.size(), -1);
         tool_discs_[t].clear();
+        tool_pieces_[t].clear();
     }
     tool_offset_at_build_m_.resize(tools.size());
     for (std::size_t t = 0; t < tools.size(); ++t) {
@@ -38,13 +40,20 @@ void RigidNeighbours::rebuild_tools(const Discs& d, const std::vector<Tool>& too
             const Vec2 c = d.position(k);
             const double reach_m = d.r_m[k] + margin_m;
             bool near = whole.near(c, reach_m);
+            std::uint64_t pieces = ~std::uint64_t{0};  // without the pieces' boxes, every piece
             if (near && tool.piece_boxes_m.size() == tool.settings.pieces.size()) {
                 near = false;
-                for (const Box& piece : tool.piece_boxes_m) near = near || piece.near(c - tool.offset_m, reach_m);
+                pieces = 0;
+                for (std::size_t p = 0; p < tool.piece_boxes_m.size(); ++p) {
+                    if (!tool.piece_boxes_m[p].near(c - tool.offset_m, reach_m)) continue;
+                    near = true;
+                    if (p < 64) pieces |= std::uint64_t{1} << p;
+                }
             }
             if (near) {
                 tool_slot_[t][k] = static_cast<std::int32_t>(tool_discs_[t].size());
                 tool_discs_[t].push_back(static_cast<std::int32_t>(k));
+                tool_pieces_[t].push_back(pieces);
             } else {
                 tool_es_N[t][k] = 0.0;
             }

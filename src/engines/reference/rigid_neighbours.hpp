@@ -27,6 +27,11 @@ public:
     // Position of disc k in tool t's list, or -1 if it cannot touch that tool.
     std::int32_t tool_slot(std::size_t t, std::size_t k) const { return tool_slot_[t][k]; }
     const std::vector<std::int32_t>& tool_discs(std::size_t t) const { return tool_discs_[t]; }
+    // The pieces of tool t that the disc in its list at `slot` may touch: bit k
+    // for piece k < 64 (tool_surface's maybe_near), found with the same margin.
+    std::uint64_t tool_pieces(std::size_t t, std::int32_t slot) const {
+        return tool_pieces_[t][static_cast<std::size_t>(slot)];
+    }
     // Every disc that may touch a wall or a tool, in ascending order.
     const std::vector<std::int32_t>& near_any() const { return near_any_; }
     std::int64_t tool_builds() const { return tool_builds_; }
@@ -37,6 +42,7 @@ private:
     double skin_m_;
     std::vector<std::uint8_t> near_wall_;
     std::vector<std::vector<std::int32_t>> tool_slot_, tool_discs_;
+    std::vector<std::vector<std::uint64_t>> tool_pieces_;  // per tool, by slot
     std::vector<std::int32_t> near_any_;
     std::vector<Vec2> tool_offset_at_build_m_;
     std::int64_t tool_builds_ = 0;

@@ -1,0 +1,86 @@
+// The rigid surfaces' Verlet lists (engines/reference/rigid_neighbours.hpp)
+// may leave a disc or a tool piece out only where it cannot touch before the
+// next rebuild: a disc moves less than half the skin between rebuilds, a tool
+// less than a skin between its own.
+#include <catch2/catch.hpp>
+
+#include <bit>
+#include <cmath>
+#include <random>
+
+#include "engines/reference/rigid_neighbours.hpp"
+#include "geometry/rigid_surfaces.hpp"
+#include "scenario/load_scenario.hpp"
+
+using namespace soilbin;
+
+namespace {
+
+constexpr double kSkin_m = 0.0035;  // the paper bed's: half the smallest diameter
+
+// Discs of 3.5-4 mm radius strewn over the left shank's corner of the paper
+// bin, the arc and the straight piece above it (17 pieces).
+Discs strewn_discs(std::mt19937& rng) {
+    std::uniform_real_distribution<double> x(-0.76, -0.36), y(-0.34, 0.02), r(0.0035, 0.004);
+    Discs d;
+    for (int k = 0; k < 4000; ++k) {
+        d.x_m.push_back(x(rng));
+        d.y_m.push_back(y(rng));
+        d.r_m.push_back(r(rng));
+    }
+    return d;
+}
+
+// A step of at most `length_m` in a random direction.
+Vec2 random_step(std::mt19937& rng, double length_m) {
+    std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI), share(0.0, 1.0);
+    const double a = angle(rng), l = length_m * share(rng);
+    return {l * std::cos(a), l * std::sin(a)};
+}
+
+}  // namespace
+
+TEST_CASE("A tool's list keeps every disc, and every piece of the disc's, that can touch before a rebuild") {
+    const Scenario scenario =
+        load_scenario(std::string(SOILBIN_SOURCE_DIR) + "/scenarios/paper/two-curved-shanks.toml");
+    std::vector<Tool> tools = tools_at_start(scenario);
+    REQUIRE(tools.front().settings.pieces.size() > 8);
+    REQUIRE(tools.front().piece_boxes_m.size() == tools.front().settings.pieces.size());
+    std::mt19937 rng(7);
+    Discs d = strewn_discs(rng);
+    std::vector<std::vector<double>> wall_es(kWallCount, std::vector<double>(d.size(), 0.0));
+    std::vector<std::vector<double>> tool_es(tools.size(), std::vector<double>(d.size(), 0.0));
+    reference::RigidNeighbours rigid(kSkin_m);
+    rigid.rebuild(scenario.bin, d, tools, wall_es, tool_es);
+    const std::size_t listed = rigid.tool_discs(0).size();
+    REQUIRE(listed > 100);
+
+    std::size_t touching = 0, with_few_pieces = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+        // The tool moved almost a skin, each disc almost half a skin, since the lists were built.
+        Tool tool = tools.front();
+        tool.offset_m = tools.front().offset_m + random_step(rng, 0.999 * kSkin_m);
+        for (std::size_t k = 0; k < d.size(); ++k) {
+            const Vec2 c = d.position(k) + random_step(rng, 0.499 * kSkin_m);
+            const std::optional<SurfaceContact> all = tool_surface(tool, c, d.r_m[k]);
+            const std::int32_t slot = rigid.tool_slot(0, k);
+            if (slot < 0) {
+                INFO("disc " << k << " left out of the list");
+                CHECK_FALSE(all.has_value());
+                continue;
+            }
+            const std::uint64_t pieces = rigid.tool_pieces(0, slot);
+            with_few_pieces += std::popcount(pieces) <= 4;
+            const std::optional<SurfaceContact> listed_pieces = tool_surface(tool, c, d.r_m[k], pieces);
+            INFO("disc " << k << " at slot " << slot);
+            REQUIRE(all.has_value() == listed_pieces.has_value());
+            if (!all) continue;
+            ++touching;
+            CHECK(all->gap_m == listed_pieces->gap_m);
+            CHECK(all->n.x == listed_pieces->n.x);
+            CHECK(all->n.y == listed_pieces->n.y);
+        }
+    }
+    CHECK(touching > 1000);                   // the comparison saw contacts
+    CHECK(with_few_pieces > 10 * listed);     // and most listed discs try only a few of the 17 pieces
+}
