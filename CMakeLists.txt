@@ -112,10 +112,11 @@ set(SOILBIN_KERNEL_SOURCES src/engines/reference/reference_engine.cpp src/engine
     src/engines/reference/pair_incidence.cpp src/engines/reference/pair_sums.cpp
     src/engines/reference/rigid_neighbours.cpp src/engines/common/disc_loads.cpp)
 set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno)
-# GCC tunes recent Intel CPUs to vectorise with 256-bit registers even where
-# they have AVX-512; the kernels' loops over pairs and discs run 13% faster
-# with 512 (docs/performance.md), with the same bits (lane by lane, the same
-# scalar operations).
+# GCC tunes recent Intel and AMD CPUs to vectorise with 256-bit registers
+# even where they have AVX-512; with 512 the kernels' loops over pairs and
+# discs ran 1.13 times as fast on one thread and 1.26 on two (Intel Xeon,
+# docs/performance.md), with the same bits (lane by lane, the same scalar
+# operations).
 if(SOILBIN_NATIVE)
   set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -march=native
                -mprefer-vector-width=512)
