@@ -1,9 +1,14 @@
 #pragma once
 // Verlet lists for the rigid surfaces: which discs may touch a wall or a tool
-// before the next rebuild, so that a step tests only those. A disc moves less
-// than half the skin between rebuilds of the pair list (which rebuilds these
-// too), and a tool list is rebuilt once its tool has moved a skin since, so
-// margins of one and two skins leave nothing out.
+// (and which of a tool's pieces) before the next rebuild, so that a step tests
+// only those. A disc stays within half a skin of where it was when the pair
+// list was built (which rebuilds these too): the walls' margin of one skin
+// covers that. A tool's list is also rebuilt on its own once the tool has
+// moved more than a skin; a disc may then move up to a skin from where it was
+// at that rebuild (half a skin back, half a skin on), so disc and tool close
+// in by at most two skins, the tools' margin. (At exactly two skins a piece
+// left out still fails Box::near's strict test within the contact test, so
+// nothing is missed: tests/engines/reference/rigid_neighbours_test.cpp.)
 #include <cstdint>
 #include <vector>
 

@@ -1,11 +1,13 @@
 // The rigid surfaces' Verlet lists (engines/reference/rigid_neighbours.hpp)
 // may leave a disc or a tool piece out only where it cannot touch before the
-// next rebuild: a disc moves less than half the skin between rebuilds, a tool
-// less than a skin between its own.
+// next rebuild: a disc stays within half a skin of where it was at the pair
+// list's build, so within a skin of where it was when a tool's list was
+// rebuilt on its own; the tool moves at most a skin between its lists.
 #include <catch2/catch.hpp>
 
 #include <bit>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "engines/reference/rigid_neighbours.hpp"
@@ -33,10 +35,12 @@ Discs strewn_discs(std::mt19937& rng) {
 
 // A step of at most `length_m` in a random direction.
 Vec2 random_step(std::mt19937& rng, double length_m) {
-    std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI), share(0.0, 1.0);
+    std::uniform_real_distribution<double> angle(0.0, 2.0 * std::numbers::pi), share(0.0, 1.0);
     const double a = angle(rng), l = length_m * share(rng);
     return {l * std::cos(a), l * std::sin(a)};
 }
+
+constexpr double kAlmost = 0.999;  // of the largest move allowed
 
 }  // namespace
 
@@ -56,12 +60,16 @@ TEST_CASE("A tool's list keeps every disc, and every piece of the disc's, that c
     REQUIRE(listed > 100);
 
     std::size_t touching = 0, with_few_pieces = 0;
+    // First the worst cases: the tool and every disc each almost a skin towards
+    // each other, along each axis; then random moves of up to that.
+    const Vec2 axes[] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
     for (int trial = 0; trial < 20; ++trial) {
-        // The tool moved almost a skin, each disc almost half a skin, since the lists were built.
+        const bool worst = trial < 4;
+        const Vec2 tool_step = worst ? kAlmost * kSkin_m * axes[trial] : random_step(rng, kAlmost * kSkin_m);
         Tool tool = tools.front();
-        tool.offset_m = tools.front().offset_m + random_step(rng, 0.999 * kSkin_m);
+        tool.offset_m = tools.front().offset_m + tool_step;
         for (std::size_t k = 0; k < d.size(); ++k) {
-            const Vec2 c = d.position(k) + random_step(rng, 0.499 * kSkin_m);
+            const Vec2 c = d.position(k) + (worst ? -1.0 * tool_step : random_step(rng, kAlmost * kSkin_m));
             const std::optional<SurfaceContact> all = tool_surface(tool, c, d.r_m[k]);
             const std::int32_t slot = rigid.tool_slot(0, k);
             if (slot < 0) {
