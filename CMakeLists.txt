@@ -114,7 +114,7 @@ set(SOILBIN_KERNEL_SOURCES src/engines/reference/reference_engine.cpp src/engine
 set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno)
 # GCC tunes recent Intel and AMD CPUs to vectorise with 256-bit registers
 # even where they have AVX-512; with 512 the kernels' loops over pairs and
-# discs ran 1.13 times as fast on one thread and 1.26 on two (Intel Xeon,
+# discs ran about 1.1 times as fast on one thread and 1.2 on two (Intel Xeon,
 # docs/performance.md), with the same bits (lane by lane, the same scalar
 # operations).
 if(SOILBIN_NATIVE)
