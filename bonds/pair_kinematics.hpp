@@ -24,11 +24,13 @@ struct DiscPairKinematics {
 // Disc i and disc j. `distance_m` is |x_j - x_i| (> 0), computed by the caller
 // that already has it from the neighbour test. (Returned by value, with no
 // reference out, so that loops over many pairs can run several at once.)
+// `inverse_distance_per_m` is 1 / distance_m, for a caller that computed it
+// beforehand (the reference kernel, so that the divisions overlap other work).
 inline DiscPairKinematics disc_disc_kinematics(Vec2 xi, Vec2 xj, Vec2 vi, Vec2 vj, double wi, double wj, double ri,
-                                               double rj, double distance_m) {
+                                               double rj, double distance_m, double inverse_distance_per_m) {
     DiscPairKinematics out;
     ContactFrame& frame = out.frame;
-    frame.n = (1.0 / distance_m) * (xj - xi);
+    frame.n = inverse_distance_per_m * (xj - xi);
     frame.t = perp(frame.n);
     const Vec2 dv = vj - vi;
     PairKinematics& k = out.kin;
@@ -37,6 +39,11 @@ inline DiscPairKinematics disc_disc_kinematics(Vec2 xi, Vec2 xj, Vec2 vi, Vec2 v
     k.vn_m_per_s = dot(dv, frame.n);
     k.vt_m_per_s = dot(dv, frame.t) - (wi * ri + wj * rj);
     return out;
+}
+
+inline DiscPairKinematics disc_disc_kinematics(Vec2 xi, Vec2 xj, Vec2 vi, Vec2 vj, double wi, double wj, double ri,
+                                               double rj, double distance_m) {
+    return disc_disc_kinematics(xi, xj, vi, vj, wi, wj, ri, rj, distance_m, 1.0 / distance_m);
 }
 
 // Disc i against a rigid surface (wall or tool) that translates at v_body.

@@ -32,11 +32,51 @@ namespace {
 #endif
 }
 
+// The distances of the block's pairs [q0, q0 + n) from their rows.
+[[gnu::always_inline]] inline void measure_distances(PairBlock& block, std::size_t q0, std::size_t n) {
+    const double *xi = block.rows_i[kX], *yi = block.rows_i[kY], *xj = block.rows_j[kX], *yj = block.rows_j[kY];
+#pragma omp simd
+    for (std::size_t q = q0; q < q0 + n; ++q) {
+        const double dx = xj[q] - xi[q], dy = yj[q] - yi[q];
+        const double dist_sq = dx * dx + dy * dy;
+        const double dist = std::sqrt(dist_sq);
+        block.dist_sq_m2[q] = dist_sq;
+        block.dist_m[q] = dist;
+        block.inverse_dist_per_m[q] = 1.0 / dist;
+    }
+}
+
+// The rows of a tile's m pairs (discs first[q] and second[q]) and their
+// distances, eight pairs at a time, the last eight padded with the tile's
+// first pair. Where ReachesPast, a pair reaching disc end_disc or beyond reads
+// its first disc twice, and is not used.
+template <bool ReachesPast>
+void lay_out_tile(const DiscRecords& records, const std::int32_t* first, const std::int32_t* second, std::size_t m,
+                  std::size_t end_disc, PairBlock& block) {
+    if constexpr (ReachesPast)
+        for (std::size_t q = 0; q < m; ++q) block.reaches_past_end[q] = static_cast<std::size_t>(second[q]) >= end_disc;
+    for (std::size_t q0 = 0; q0 < m; q0 += 8) {
+        const std::int32_t *i8 = first + q0, *j8 = second + q0;
+        std::int32_t padded_i[8], padded_j[8];
+        if (ReachesPast || q0 + 8 > m) {
+            for (std::size_t l = 0; l < 8; ++l) {
+                const std::size_t q = q0 + l < m ? q0 + l : 0;
+                padded_i[l] = first[q];
+                padded_j[l] = ReachesPast && block.reaches_past_end[q] ? first[q] : second[q];
+            }
+            i8 = padded_i, j8 = padded_j;
+        }
+        load_disc_rows(records, i8, block.rows_i, q0);
+        load_disc_rows(records, j8, block.rows_j, q0);
+        measure_distances(block, q0, 8);
+    }
+}
+
 // Pairs [first_pair, first_pair + m) of the list (m <= PairBlock::kTile), with
 // their discs' fields in the block's rows, into the block's forces (then the
 // ring's records) and its entries from `at` on.
 template <bool ReachesPast>
-[[gnu::always_inline]] inline void evaluate_tile(const bonds::LawParams& law, double dt_s, double* es, std::size_t first_pair, std::size_t m,
+[[gnu::always_inline]] inline void evaluate_tile(const bonds::LawParams& law_params, double dt_s, double* es, std::size_t first_pair, std::size_t m,
                    const PairForces* kept, PairBlock& block, std::size_t at) {
     const double *xi = block.rows_i[kX], *yi = block.rows_i[kY], *vxi = block.rows_i[kVx];
     const double *vyi = block.rows_i[kVy], *wi = block.rows_i[kW], *ri = block.rows_i[kR];
@@ -53,15 +93,16 @@ template <bool ReachesPast>
         kcn = kept->cn_Ns_per_m.data() + first_pair, kcs = kept->cs_Ns_per_m.data() + first_pair;
     }
     std::int64_t* failed = block.failed.data() + at;
+    // A copy the loop's stores cannot alias, so that its constants stay in registers.
+    const bonds::LawParams law = law_params;
     std::int64_t touching = 0, any_failed = 0;
 #pragma omp simd reduction(+ : touching) reduction(| : any_failed)
     for (std::size_t q = 0; q < m; ++q) {
         const bool reaches_past_end = ReachesPast && reaches[q] != 0;
-        const double dx = xj[q] - xi[q], dy = yj[q] - yi[q];
-        const double dist_sq = dx * dx + dy * dy;
+        const double dist_sq = block.dist_sq_m2[q];
         const bonds::DiscPairKinematics k =
             bonds::disc_disc_kinematics({xi[q], yi[q]}, {xj[q], yj[q]}, {vxi[q], vyi[q]}, {vxj[q], vyj[q]}, wi[q],
-                                        wj[q], ri[q], rj[q], std::sqrt(dist_sq));
+                                        wj[q], ri[q], rj[q], block.dist_m[q], block.inverse_dist_per_m[q]);
         const bool bonded = intact[q] != 0;
         const SelectedForce f = select_pair_force(law, k.kin.delta_m, k.kin.sum_radii_m, k.kin.vn_m_per_s,
                                                   k.kin.vt_m_per_s, dt_s, es[q], bonded);
@@ -110,22 +151,9 @@ void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRec
         m = std::min({PairBlock::kTile, n - tile0, ring.size() - ring.slot(first_pair + tile0)});
         const std::int32_t* first = list.first_discs() + first_pair + tile0;
         const std::int32_t* second = list.second_discs() + first_pair + tile0;
-        for (std::size_t q = 0; q < m; ++q) {
-            block.bonded[q] = intact[first_pair + tile0 + q];
-            block.reaches_past_end[q] = static_cast<std::size_t>(second[q]) >= end_disc;
-        }
-        // The tile's discs, eight pairs at a time (the last eight padded with the tile's first pair).
-        for (std::size_t q0 = 0; q0 < m; q0 += 8) {
-            std::int32_t i8[8], j8[8];
-            for (std::size_t l = 0; l < 8; ++l) {
-                const std::size_t q = q0 + l < m ? q0 + l : 0;
-                i8[l] = first[q];
-                // A pair reaching past the end reads its first disc twice, and is not used.
-                j8[l] = block.reaches_past_end[q] ? first[q] : second[q];
-            }
-            load_disc_rows(records, i8, block.rows_i, q0);
-            load_disc_rows(records, j8, block.rows_j, q0);
-        }
+        for (std::size_t q = 0; q < m; ++q) block.bonded[q] = intact[first_pair + tile0 + q];
+        if (kept) lay_out_tile<true>(records, first, second, m, end_disc, block);
+        else lay_out_tile<false>(records, first, second, m, end_disc, block);
         double* es = list.springs_N().data() + first_pair + tile0;
         if (kept) evaluate_tile<true>(law, dt_s, es, first_pair + tile0, m, kept, block, tile0);
         else evaluate_tile<false>(law, dt_s, es, first_pair + tile0, m, kept, block, tile0);
@@ -149,6 +177,7 @@ void evaluate_listed_pairs(const bonds::LawParams& law, double dt_s, const Discs
         block.bonded[q] = intact[p];
         block.springs_N[q] = springs[p];
     }
+    measure_distances(block, 0, m);
     evaluate_tile<false>(law, dt_s, block.springs_N, 0, m, nullptr, block, 0);
     for (std::size_t q = 0; q < m; ++q) springs[static_cast<std::size_t>(pairs[q])] = block.springs_N[q];
 }

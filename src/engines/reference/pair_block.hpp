@@ -32,6 +32,10 @@ struct PairBlock {
     // The tile's pairs: 1 where the bond holds; 1 where the pair reaches past the thread's discs.
     alignas(64) std::int64_t bonded[kTile], reaches_past_end[kTile];
     alignas(64) double springs_N[kTile];  // the tangential springs of pairs taken from anywhere in the list
+    // The tile's squared distances (m^2), distances (m) and their inverses
+    // (1/m), found as the rows are laid out: there the divider runs beside
+    // the transposes instead of holding up the law.
+    alignas(64) double dist_sq_m2[kTile], dist_m[kTile], inverse_dist_per_m[kTile];
     // The tile's forces, field by field, before they go into the ring's records.
     alignas(64) double forces[kPairFields][kTile];
 
