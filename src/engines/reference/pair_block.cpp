@@ -21,9 +21,10 @@ namespace {
 [[gnu::always_inline]] inline void load_disc_rows(const DiscRecords& records, const std::int32_t disc[8],
                                                   double (&rows)[kDiscFields][PairBlock::kTile], std::size_t lane0) {
 #if defined(__AVX512F__)
-    __m512d in[8], out[8];
-    for (int l = 0; l < 8; ++l) in[l] = _mm512_load_pd(records[static_cast<std::size_t>(disc[l])].field);
-    transpose8(in, out);
+    const double* rec[8];
+    for (int l = 0; l < 8; ++l) rec[l] = records[static_cast<std::size_t>(disc[l])].field;
+    __m512d out[kDiscFields];
+    gather6(rec, out);
     for (int f = 0; f < kDiscFields; ++f) _mm512_storeu_pd(rows[f] + lane0, out[f]);
 #else
     for (int l = 0; l < 8; ++l)
@@ -128,11 +129,11 @@ void store_pair_records(const PairBlock& block, std::size_t m, PairRing& ring, s
     std::size_t q = 0;
 #if defined(__AVX512F__)
     for (; q + 8 <= m; q += 8) {
-        __m512d in[8], out[8];
+        __m512d in[kPairFields];
         for (int f = 0; f < kPairFields; ++f) in[f] = _mm512_load_pd(block.forces[f] + q);
-        in[6] = in[7] = _mm512_setzero_pd();
-        transpose8(in, out);
-        for (std::size_t l = 0; l < 8; ++l) _mm512_store_pd(ring[slot + q + l].field, out[l]);
+        double* rec[8];
+        for (std::size_t l = 0; l < 8; ++l) rec[l] = ring[slot + q + l].field;
+        scatter6(in, rec);
     }
 #endif
     for (; q < m; ++q)

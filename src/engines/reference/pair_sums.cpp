@@ -104,9 +104,10 @@ void add_group_pairs(const PairIncidence& incidence, const PairRing& ring, const
         alignas(32) std::int32_t s[kLanes];
         _mm256_store_si256(reinterpret_cast<__m256i*>(s), slot);
         asm volatile("" : "+m"(s));  // read back from memory, not extracted lane by lane (port 5)
-        __m512d in[8], f[8];
-        for (std::size_t l = 0; l < kLanes; ++l) in[l] = _mm512_load_pd(ring[static_cast<std::size_t>(s[l])].field);
-        transpose8(in, f);
+        const double* rec[8];
+        for (std::size_t l = 0; l < kLanes; ++l) rec[l] = ring[static_cast<std::size_t>(s[l])].field;
+        __m512d f[kPairFields];
+        gather6(rec, f);
         const __m512d nx = f[kNx], ny = f[kNy], fn = f[kFn], fs = f[kFs];
         const __m512d tx = flip_sign(ny, 0xff), ty = nx;
         const __m512d fxi = _mm512_sub_pd(_mm512_mul_pd(fs, tx), _mm512_mul_pd(fn, nx));
