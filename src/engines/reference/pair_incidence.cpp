@@ -23,10 +23,10 @@ void PairIncidence::rebuild(const NeighbourList& list, std::size_t discs, std::s
     const auto slot = [mask = ring_size_ - 1](std::size_t p) { return static_cast<std::int32_t>(p & mask); };
 
     const std::size_t groups = (n + kLanes - 1) / kLanes, lanes = groups * kLanes;
-    for (auto* v : {&lower_, &own_first_, &own_, &filled_}) v->assign(lanes, 0);
+    for (auto* v : {&lower_, &own_, &filled_}) v->assign(lanes, 0);
     rows_.resize(groups);
-    lower_start_.resize(groups + 1);
-    lower_start_[0] = 0;
+    row_start_.resize(groups + 1);
+    row_start_[0] = 0;
     const auto no_pair = static_cast<std::int32_t>(ring_size_);  // the zero slot
 #pragma omp parallel
     {
@@ -40,33 +40,32 @@ void PairIncidence::rebuild(const NeighbourList& list, std::size_t discs, std::s
         const auto mine = [&](std::size_t j) { return j >= k0 && j < k1; };
         for (std::size_t p = p0; p < p1; ++p)
             if (const auto j = static_cast<std::size_t>(second[p]); mine(j)) ++lower_[j];
-        for (std::size_t k = k0; k < k1; ++k) {
-            own_first_[k] = static_cast<std::int32_t>(first_pair[k]);
-            own_[k] = static_cast<std::int32_t>(first_pair[k + 1] - first_pair[k]);
-        }
+        for (std::size_t k = k0; k < k1; ++k) own_[k] = static_cast<std::int32_t>(first_pair[k + 1] - first_pair[k]);
         for (std::size_t g = g0; g < g1; ++g) {
-            std::int32_t lower_rows = 0, rows = 0;
-            for (std::size_t k = g * kLanes; k < (g + 1) * kLanes; ++k) {
-                lower_rows = std::max(lower_rows, lower_[k]);
-                rows = std::max(rows, lower_[k] + own_[k]);
-            }
-            lower_start_[g + 1] = static_cast<std::size_t>(lower_rows) * kLanes;
+            std::int32_t rows = 0;
+            for (std::size_t k = g * kLanes; k < (g + 1) * kLanes; ++k) rows = std::max(rows, lower_[k] + own_[k]);
             rows_[g] = rows;
+            row_start_[g + 1] = static_cast<std::size_t>(rows) * kLanes;
         }
 #pragma omp barrier
 #pragma omp single
         {
-            for (std::size_t g = 0; g < groups; ++g) lower_start_[g + 1] += lower_start_[g];
-            resize_with_room(lower_slots_, lower_start_[groups]);
+            for (std::size_t g = 0; g < groups; ++g) row_start_[g + 1] += row_start_[g];
+            resize_with_room(row_slots_, row_start_[groups]);
         }
-        std::fill(lower_slots_.begin() + static_cast<std::ptrdiff_t>(lower_start_[g0]),
-                  lower_slots_.begin() + static_cast<std::ptrdiff_t>(lower_start_[g1]), no_pair);
+        std::fill(row_slots_.begin() + static_cast<std::ptrdiff_t>(row_start_[g0]),
+                  row_slots_.begin() + static_cast<std::ptrdiff_t>(row_start_[g1]), no_pair);
+        const auto at = [&](std::size_t k, std::size_t t) -> std::int32_t& {
+            return row_slots_[row_start_[k / kLanes] + t * kLanes + k % kLanes];
+        };
         // The list is sorted by the lower disc, so each second disc meets its
         // pairs in its sum's order.
         for (std::size_t p = p0; p < p1; ++p)
             if (const auto j = static_cast<std::size_t>(second[p]); mine(j))
-                lower_slots_[lower_start_[j / kLanes] + static_cast<std::size_t>(filled_[j]++) * kLanes + j % kLanes] =
-                    slot(p);
+                at(j, static_cast<std::size_t>(filled_[j]++)) = slot(p);
+        for (std::size_t k = k0; k < k1; ++k)
+            for (std::size_t q = 0; q < static_cast<std::size_t>(own_[k]); ++q)
+                at(k, static_cast<std::size_t>(lower_[k]) + q) = slot(first_pair[k] + q);
     }
 }
 

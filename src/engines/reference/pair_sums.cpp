@@ -81,31 +81,17 @@ void add_group_pairs(const PairIncidence& incidence, const PairRing& ring, const
     __m512d torque = _mm512_load_pd(loads.torque_Nm + o);
     __m512d xx = _mm512_load_pd(loads.xx + o), xy = _mm512_load_pd(loads.xy + o), yy = _mm512_load_pd(loads.yy + o);
     __m512d xw = _mm512_load_pd(loads.xw + o), yw = _mm512_load_pd(loads.yw + o), ww = _mm512_load_pd(loads.ww + o);
-    // A row's slot for each lane: its pair from a lower disc, else its own
-    // pair, else (and outside the block) the slot that stays zero.
+    // Each row's slots (incidence), padded with the slot that stays zero;
+    // lanes outside the block read a pair of theirs, and are not stored.
     const std::size_t d0 = g * kLanes;
     const __m256i lower = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(incidence.lower_counts() + d0));
-    const __m256i own = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(incidence.own_firsts() + d0));
-    const __m256i count = _mm256_add_epi32(
-        lower, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(incidence.own_counts() + d0)));
-    const __m256i no_pair = _mm256_set1_epi32(static_cast<std::int32_t>(ring.size()));
-    const __m256i mask = _mm256_set1_epi32(static_cast<std::int32_t>(ring.size() - 1));
-    const std::int32_t* lower_slots = incidence.lower_slots(g);
-    const std::size_t lower_rows = incidence.lower_rows(g);
-    for (std::size_t t = 0, rows = incidence.rows(g); t < rows; ++t) {
-        const __m256i row = _mm256_set1_epi32(static_cast<std::int32_t>(t));
+    const std::int32_t* slots = incidence.row_slots(g);
+    __m256i row = _mm256_setzero_si256();
+    for (std::size_t t = 0, rows = incidence.rows(g); t < rows; ++t, slots += kLanes) {
         const __mmask8 second = _mm256_cmpgt_epi32_mask(lower, row);
-        const __mmask8 listed = _mm256_mask_cmpgt_epi32_mask(lanes, count, row);
-        const __m256i own_slot = _mm256_and_si256(_mm256_add_epi32(own, _mm256_sub_epi32(row, lower)), mask);
-        const __m256i lower_slot =
-            t < lower_rows ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lower_slots + t * kLanes)) : no_pair;
-        const __m256i slot =
-            _mm256_mask_mov_epi32(no_pair, listed, _mm256_mask_mov_epi32(own_slot, second, lower_slot));
-        alignas(32) std::int32_t s[kLanes];
-        _mm256_store_si256(reinterpret_cast<__m256i*>(s), slot);
-        asm volatile("" : "+m"(s));  // read back from memory, not extracted lane by lane (port 5)
+        row = _mm256_add_epi32(row, _mm256_set1_epi32(1));
         const double* rec[8];
-        for (std::size_t l = 0; l < kLanes; ++l) rec[l] = ring[static_cast<std::size_t>(s[l])].field;
+        for (std::size_t l = 0; l < kLanes; ++l) rec[l] = ring[static_cast<std::size_t>(slots[l])].field;
         __m512d f[kPairFields];
         gather6(rec, f);
         const __m512d nx = f[kNx], ny = f[kNy], fn = f[kFn], fs = f[kFs];

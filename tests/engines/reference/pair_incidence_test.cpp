@@ -47,11 +47,17 @@ TEST_CASE("each disc's pairs are laid out in its sum's order, on the right side,
         incidence.for_each_pair(k, [&](std::size_t s, bool second) { got.push_back({s, second}); });
         CHECK(got == expected[k]);
         listed += got.size();
-        // The group's rows hold its longest list; the rows of pairs from lower discs, padded with the zero slot.
+        // The group's rows hold its longest list, each disc's padded with the zero slot.
         const std::size_t g = k / PairIncidence::kLanes, lane = k % PairIncidence::kLanes;
         CHECK(got.size() <= incidence.rows(g));
-        for (std::size_t t = static_cast<std::size_t>(incidence.lower_counts()[k]); t < incidence.lower_rows(g); ++t)
-            CHECK(incidence.lower_slots(g)[t * PairIncidence::kLanes + lane] == static_cast<std::int32_t>(ring));
+        for (std::size_t t = got.size(); t < incidence.rows(g); ++t)
+            CHECK(incidence.row_slots(g)[t * PairIncidence::kLanes + lane] == static_cast<std::int32_t>(ring));
     }
     CHECK(listed == 2 * list.pairs().size());
+    // Past the last disc, the last group's lanes are padding only.
+    const std::size_t last = incidence.groups() - 1;
+    for (std::size_t k = d.size(); k < incidence.groups() * PairIncidence::kLanes; ++k)
+        for (std::size_t t = 0; t < incidence.rows(last); ++t)
+            CHECK(incidence.row_slots(last)[t * PairIncidence::kLanes + k % PairIncidence::kLanes] ==
+                  static_cast<std::int32_t>(ring));
 }
