@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <utility>
 
 #include <omp.h>
 
@@ -69,8 +71,15 @@ NeighbourList::Update NeighbourList::update(const Discs& discs, bool force, doub
 void NeighbourList::link_bonds(const Discs& discs, const bonds::BondTable& table) {
     if (discs.size() != x_at_build_.size()) update(discs, true, -1.0, &table);
     keep_active_history();
+    // The bonds in (i, j) order, the list's (installed bonds already are; a
+    // renumbered bed's need not be).
+    std::vector<std::int32_t> by_pair(table.size());
+    std::iota(by_pair.begin(), by_pair.end(), 0);
+    std::sort(by_pair.begin(), by_pair.end(), [&](std::int32_t a, std::int32_t b) {
+        return std::pair(table.first(a), table.second(a)) < std::pair(table.first(b), table.second(b));
+    });
     std::size_t p = 0;
-    for (std::size_t b = 0; b < table.size(); ++b) {
+    for (const std::int32_t b : by_pair) {
         const std::int32_t i = table.first(b), j = table.second(b);
         while (p < pairs_.size() && (pairs_[p].i < i || (pairs_[p].i == i && pairs_[p].j < j))) ++p;
         if (p < pairs_.size() && pairs_[p].i == i && pairs_[p].j == j) pairs_[p].bond = static_cast<std::int32_t>(b);

@@ -407,7 +407,8 @@ nlohmann::json ReferenceEngine::details() const {
                  for (std::size_t t = 0; t < split_.threads(); ++t) first.push_back(split_.first(t));
                  return first;
              }()},
-            {"verlet_skin_m", list_.skin_m()}, {"active_skin_m", list_.active_skin_m()},
+            {"verlet_skin_m", list_.skin_m()}, {"max_span_discs", list_.max_span()},
+            {"pair_ring_slots", incidence_.ring_size()}, {"active_skin_m", list_.active_skin_m()},
             {"damping_scheme", implicit_damping_ ? "implicit_per_disc" : "explicit_paper"}};
 }
 
