@@ -50,6 +50,7 @@ add_library(soilbin_core STATIC
   src/packing/lattice_packing.cpp
   src/packing/file_packing.cpp
   src/packing/rows_packing.cpp
+  src/packing/strip_order.cpp
   src/state/world.cpp
   src/engines/reference/neighbour_list.cpp
   src/engines/reference/pair_block.cpp
@@ -162,6 +163,7 @@ if(SOILBIN_TESTS)
     tests/geometry/convex_polygon_test.cpp
     tests/motion/motion_test.cpp
     tests/packing/packing_test.cpp
+    tests/packing/strip_order_test.cpp
     tests/engines/reference/neighbour_list_test.cpp
     tests/engines/micro_cases_test.cpp
     tests/engines/reference/rest_stability_test.cpp

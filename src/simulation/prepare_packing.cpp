@@ -5,6 +5,7 @@
 
 #include "engines/reference/reference_engine.hpp"
 #include "packing/packing.hpp"
+#include "packing/strip_order.hpp"
 
 namespace soilbin {
 
@@ -79,6 +80,9 @@ PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
     World world;
     world.discs = initial_packing(s);
     const bool generated = s.packing.kind != PackingKind::file;
+    // A generated bed is numbered strip by strip (packing/strip_order.hpp),
+    // and again once it has settled; a file's discs keep the file's order.
+    if (generated) order_in_strips(world.discs, strip_width_m(world.discs));
     // A generated bed is deposited without the tools, as the field's soil was
     // there before the shanks: deposited around them, the soil in a pocket
     // beside a shank could not level with the rest.
@@ -99,6 +103,7 @@ PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
         report.trimmed_discs = trim_to_surface(world.discs);
         world.tools = tools_at_start(s);
         report.carved_discs = remove_discs_in_tools(world.discs, world.tools);
+        order_in_strips(world.discs, strip_width_m(world.discs));
         engine = std::make_unique<ReferenceEngine>(s, std::move(world));
         engine->set_tools_frozen(true);
         settle(*engine, s, 0.5 * s.packing.settle_s, report, progress);

@@ -30,6 +30,12 @@ void compact(std::vector<T>& values, const std::vector<bool>& keep) {
         if (keep[k]) values[out++] = values[k];
     values.resize(out);
 }
+template <typename T>
+void permute(std::vector<T>& values, const std::vector<std::size_t>& order) {
+    std::vector<T> out(values.size());
+    for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
+    values.swap(out);
+}
 }  // namespace
 
 void Discs::keep_only(const std::vector<bool>& keep) {
@@ -47,6 +53,14 @@ void Discs::keep_only(const std::vector<bool>& keep) {
     compact(fx_N, keep);
     compact(fy_N, keep);
     compact(torque_Nm, keep);
+}
+
+void Discs::reorder(const std::vector<std::size_t>& order) {
+    for (auto* v : {&x_m, &y_m, &vx_m_per_s, &vy_m_per_s, &w_rad_per_s, &angle_rad, &r_m, &m_kg, &inertia_kgm2, &fx_N,
+                    &fy_N, &torque_Nm})
+        permute(*v, order);
+    permute(type, order);
+    permute(prescribed, order);
 }
 
 double kinetic_energy_J(const Discs& d) {

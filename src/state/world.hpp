@@ -28,6 +28,9 @@ struct Discs {
     void add(Vec2 position_m, double radius_m, double mass_kg, std::uint8_t type_index);
     // Removes the discs whose keep[k] is false, preserving the order of the rest.
     void keep_only(const std::vector<bool>& keep);
+    // Numbers the discs afresh: disc k becomes the one that was disc order[k]
+    // (order: a permutation of 0 .. size() - 1).
+    void reorder(const std::vector<std::size_t>& order);
     Vec2 position(std::size_t k) const { return {x_m[k], y_m[k]}; }
     Vec2 velocity(std::size_t k) const { return {vx_m_per_s[k], vy_m_per_s[k]}; }
 };
