@@ -28,6 +28,17 @@ void BlockLoads::set(std::size_t k, const LoadSum& sum) {
 void open_block_loads(const Discs& d, std::size_t first, std::size_t end, double gravity_m_per_s2,
                       double global_damping_per_s, BlockLoads& loads) {
     loads.base = first - first % PairIncidence::kLanes;
+    if (global_damping_per_s <= 0.0) {  // add_body_load's terms without damping to ground, several discs at once
+        const std::size_t o = first - loads.base;
+        const double* m = d.m_kg.data() + first;
+#pragma omp simd
+        for (std::size_t b = 0; b < end - first; ++b) {
+            loads.fx_N[o + b] = 0.0, loads.fy_N[o + b] = 0.0 - m[b] * gravity_m_per_s2, loads.torque_Nm[o + b] = 0.0;
+            loads.xx[o + b] = loads.xy[o + b] = loads.yy[o + b] = 0.0;
+            loads.xw[o + b] = loads.yw[o + b] = loads.ww[o + b] = 0.0;
+        }
+        return;
+    }
     for (std::size_t k = first; k < end; ++k) {
         LoadSum sum;
         add_body_load(sum, d.m_kg[k], d.inertia_kgm2[k], d.velocity(k), d.w_rad_per_s[k], gravity_m_per_s2,
