@@ -218,15 +218,12 @@ struct NeighbourList::Grid {
 void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
     ++builds_;
     const std::size_t n = d.size();
-    x_at_build_ = d.x_m;
-    y_at_build_ = d.y_m;
-    x_at_refresh_ = d.x_m;
-    y_at_refresh_ = d.y_m;
     moved_at_refresh_m_ = 0.0;
     ActivePairs& a = active_;
     a.first_pair.assign(n + 1, 0);
     a.max_span = 0;
     if (n == 0) {
+        for (auto* v : {&x_at_build_, &y_at_build_, &x_at_refresh_, &y_at_refresh_}) v->clear();
         pairs_.clear();
         es_N_.clear();
         for (auto* v : {&a.first_disc, &a.second_disc, &a.intact}) v->clear();
@@ -237,47 +234,76 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
         ++refreshes_;
         return;
     }
-
-    r_max_m_ = *std::max_element(d.r_m.begin(), d.r_m.end());
-    const auto [x_lo, x_hi] = std::minmax_element(d.x_m.begin(), d.x_m.end());
-    const auto [y_lo, y_hi] = std::minmax_element(d.y_m.begin(), d.y_m.end());
-    Grid grid{*x_lo, *y_lo, 2.0 * r_max_m_ + skin_m_, 1, 1};
-    grid.nx = std::max(1, static_cast<int>((*x_hi - *x_lo) / grid.cell) + 1);
-    grid.ny = std::max(1, static_cast<int>((*y_hi - *y_lo) / grid.cell) + 1);
-
-    // Counting sort of discs into cells.
-    cell_start_.assign(static_cast<std::size_t>(grid.nx) * grid.ny + 1, 0);
+    for (auto* v : {&x_at_build_, &y_at_build_, &x_at_refresh_, &y_at_refresh_, &cell_x_, &cell_y_, &cell_r_})
+        v->resize(n);
     cell_index_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        int cx, cy;
-        grid.cell_of(d, k, cx, cy);
-        cell_index_[k] = cy * grid.nx + cx;
-        ++cell_start_[cell_index_[k] + 1];
-    }
-    for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
     cell_discs_.resize(n);
-    fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t k = 0; k < n; ++k) cell_discs_[fill_[cell_index_[k]]++] = static_cast<std::int32_t>(k);
-    // The discs' places and radii in the same order, so that the search reads them in a row.
-    for (auto* v : {&cell_x_, &cell_y_, &cell_r_}) v->resize(n);
-    for (std::size_t s = 0; s < n; ++s) {
-        const auto k = static_cast<std::size_t>(cell_discs_[s]);
-        cell_x_[s] = d.x_m[k], cell_y_[s] = d.y_m[k], cell_r_[s] = d.r_m[k];
-    }
-
-    // Each thread lists the pairs of a range of first discs; the ranges, one
-    // after the other, are the list sorted by (i, j) whatever the threads.
-    // Then each copies its part into place: straight into the active pairs
-    // where every listed pair is active, else into the listed pairs, of which
-    // the active ones are then chosen.
     found_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     std::vector<std::size_t>& offsets = part_offsets_;
+    Grid grid{};
+    std::size_t cells = 0;
 #pragma omp parallel
     {
         const auto threads = static_cast<std::size_t>(omp_get_num_threads());
         const auto thread = static_cast<std::size_t>(omp_get_thread_num());
         const std::size_t first = n * thread / threads, end = n * (thread + 1) / threads;
         FoundPairs& mine = found_[thread];
+        // This thread's discs: where the list is built, and the bed's extent.
+        std::copy(d.x_m.begin() + first, d.x_m.begin() + end, x_at_build_.begin() + first);
+        std::copy(d.y_m.begin() + first, d.y_m.begin() + end, y_at_build_.begin() + first);
+        std::copy(d.x_m.begin() + first, d.x_m.begin() + end, x_at_refresh_.begin() + first);
+        std::copy(d.y_m.begin() + first, d.y_m.begin() + end, y_at_refresh_.begin() + first);
+        mine.extent = Extent{};
+        for (std::size_t k = first; k < end; ++k) mine.extent.add(d.x_m[k], d.y_m[k], d.r_m[k]);
+#pragma omp barrier
+#pragma omp single
+        {
+            Extent all;
+            for (std::size_t t = 0; t < threads; ++t) all.add(found_[t].extent);
+            r_max_m_ = all.r_max;
+            grid = Grid{all.x_lo, all.y_lo, 2.0 * r_max_m_ + skin_m_, 1, 1};
+            grid.nx = std::max(1, static_cast<int>((all.x_hi - all.x_lo) / grid.cell) + 1);
+            grid.ny = std::max(1, static_cast<int>((all.y_hi - all.y_lo) / grid.cell) + 1);
+            cells = static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny);
+            cell_start_.assign(cells + 1, 0);
+            cell_fill_.assign(threads * cells, 0);
+        }
+        // Counting sort of discs into cells: each thread counts its discs,
+        // then puts them after the earlier threads' of each cell, so that a
+        // cell's discs are in ascending order whatever the threads.
+        std::int32_t* fill = cell_fill_.data() + thread * cells;
+        for (std::size_t k = first; k < end; ++k) {
+            int cx, cy;
+            grid.cell_of(d, k, cx, cy);
+            cell_index_[k] = cy * grid.nx + cx;
+            ++fill[cell_index_[k]];
+        }
+#pragma omp barrier
+#pragma omp single
+        {
+            std::int32_t at = 0;
+            for (std::size_t c = 0; c < cells; ++c) {
+                for (std::size_t t = 0; t < threads; ++t) {
+                    const std::int32_t count = cell_fill_[t * cells + c];
+                    cell_fill_[t * cells + c] = at;
+                    at += count;
+                }
+                cell_start_[c + 1] = at;
+            }
+        }
+        for (std::size_t k = first; k < end; ++k) cell_discs_[static_cast<std::size_t>(fill[cell_index_[k]]++)] = static_cast<std::int32_t>(k);
+#pragma omp barrier
+        // The discs' places and radii in the same order, so that the search reads them in a row.
+        for (std::size_t s = first; s < end; ++s) {
+            const auto k = static_cast<std::size_t>(cell_discs_[s]);
+            cell_x_[s] = d.x_m[k], cell_y_[s] = d.y_m[k], cell_r_[s] = d.r_m[k];
+        }
+#pragma omp barrier
+        // Each thread lists the pairs of a range of first discs; the ranges,
+        // one after the other, are the list sorted by (i, j) whatever the
+        // threads. Then each copies its part into place: straight into the
+        // active pairs where every listed pair is active, else into the
+        // listed pairs, of which the active ones are then chosen.
         find_pairs(d, grid, bonds, first, end, mine);
 #pragma omp barrier
 #pragma omp single

@@ -24,6 +24,8 @@
 // slower for keeping 92% with a quarter of the skin), so at each rebuild,
 // where the active skin would keep more than kWorthFiltering of the listed
 // pairs, every listed pair is active until the next rebuild.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -98,7 +100,22 @@ private:
     struct BondState;
     // One thread's share of a rebuild (a cache line of its own: it grows its
     // vectors all the while).
+    // The discs' bounding box (of their centres, m) and largest radius.
+    struct Extent {
+        double x_lo = HUGE_VAL, x_hi = -HUGE_VAL, y_lo = HUGE_VAL, y_hi = -HUGE_VAL, r_max = 0.0;
+        void add(double x, double y, double r) {
+            x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
+            y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+            r_max = std::max(r_max, r);
+        }
+        void add(const Extent& e) {
+            x_lo = std::min(x_lo, e.x_lo), x_hi = std::max(x_hi, e.x_hi);
+            y_lo = std::min(y_lo, e.y_lo), y_hi = std::max(y_hi, e.y_hi);
+            r_max = std::max(r_max, e.r_max);
+        }
+    };
     struct alignas(64) FoundPairs {
+        Extent extent;  // of the thread's discs
         std::vector<PairEntry> pairs;
         std::vector<double> es_N;
         std::vector<std::uint8_t> active_flag, intact_flag;
@@ -145,7 +162,7 @@ private:
     std::vector<std::int32_t> cell_start_, cell_discs_, cell_index_;
     std::vector<double> cell_x_, cell_y_, cell_r_;  // the discs' places and radii in cell order
     std::vector<FoundPairs> found_;
-    std::vector<std::int32_t> fill_;
+    std::vector<std::int32_t> cell_fill_;  // per thread and cell: its discs' count, then where the next goes
     std::vector<std::uint8_t> active_flag_, intact_flag_;  // per listed pair, at the last refresh
     std::vector<std::size_t> part_offsets_;
     double r_max_m_ = 0.0;

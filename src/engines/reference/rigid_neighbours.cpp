@@ -8,7 +8,10 @@ void RigidNeighbours::rebuild(const BinSettings& bin, const Discs& d, const std:
                               std::vector<std::vector<double>>& wall_es_N,
                               std::vector<std::vector<double>>& tool_es_N) {
     near_wall_.assign(d.size(), 0);
-    for (std::size_t k = 0; k < d.size(); ++k) {
+    const auto n = static_cast<std::ptrdiff_t>(d.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
         const auto walls = wall_surfaces(bin, d.position(k));
         for (int w = 0; w < kWallCount; ++w)
             if (walls[w].gap_m < d.r_m[k] + skin_m_) near_wall_[k] = 1;
@@ -36,7 +39,13 @@ void RigidNeighbours::rebuild_tools(const Discs& d, const std::vector<Tool>& too
         const Tool& tool = tools[t];
         tool_offset_at_build_m_[t] = tool.offset_m;
         const Box whole = tool_box(tool);
-        for (std::size_t k = 0; k < d.size(); ++k) {
+        // Each disc's test on its own, several threads at once; then the list in disc order.
+        near_.resize(d.size());
+        near_pieces_.resize(d.size());
+        const auto n = static_cast<std::ptrdiff_t>(d.size());
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            const auto k = static_cast<std::size_t>(i);
             const Vec2 c = d.position(k);
             const double reach_m = d.r_m[k] + margin_m;
             bool near = whole.near(c, reach_m);
@@ -50,13 +59,15 @@ void RigidNeighbours::rebuild_tools(const Discs& d, const std::vector<Tool>& too
                     if (p < 64) pieces |= std::uint64_t{1} << p;
                 }
             }
-            if (near) {
-                tool_slot_[t][k] = static_cast<std::int32_t>(tool_discs_[t].size());
-                tool_discs_[t].push_back(static_cast<std::int32_t>(k));
-                tool_pieces_[t].push_back(pieces);
-            } else {
-                tool_es_N[t][k] = 0.0;
-            }
+            near_[k] = near;
+            near_pieces_[k] = pieces;
+            if (!near) tool_es_N[t][k] = 0.0;
+        }
+        for (std::size_t k = 0; k < d.size(); ++k) {
+            if (!near_[k]) continue;
+            tool_slot_[t][k] = static_cast<std::int32_t>(tool_discs_[t].size());
+            tool_discs_[t].push_back(static_cast<std::int32_t>(k));
+            tool_pieces_[t].push_back(near_pieces_[k]);
         }
     }
     find_near_any();

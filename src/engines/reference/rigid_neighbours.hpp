@@ -49,6 +49,8 @@ private:
     std::vector<std::vector<std::int32_t>> tool_slot_, tool_discs_;
     std::vector<std::vector<std::uint64_t>> tool_pieces_;  // per tool, by slot
     std::vector<std::int32_t> near_any_;
+    std::vector<std::uint8_t> near_;           // a rebuild's scratch, per disc: whether it may touch the tool
+    std::vector<std::uint64_t> near_pieces_;   // and which of its pieces
     std::vector<Vec2> tool_offset_at_build_m_;
     std::int64_t tool_builds_ = 0;
 };
