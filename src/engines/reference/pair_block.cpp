@@ -17,38 +17,63 @@ void PairBlock::start(std::size_t n) {
 }
 
 namespace {
-// Discs disc[0..7]'s fields into rows[f][lane0 .. lane0 + 7], f a DiscField.
-[[gnu::always_inline]] inline void load_disc_rows(const DiscRecords& records, const std::int32_t disc[8],
-                                                  double (&rows)[kDiscFields][PairBlock::kTile], std::size_t lane0) {
-#if defined(__AVX512F__)
-    const double* rec[8];
-    for (int l = 0; l < 8; ++l) rec[l] = records[static_cast<std::size_t>(disc[l])].field;
-    __m512d out[kDiscFields];
-    gather6(rec, out);
-    for (int f = 0; f < kDiscFields; ++f) _mm512_storeu_pd(rows[f] + lane0, out[f]);
-#else
-    for (int l = 0; l < 8; ++l)
-        for (int f = 0; f < kDiscFields; ++f)
-            rows[f][lane0 + l] = records[static_cast<std::size_t>(disc[l])].field[f];
-#endif
-}
+using TileRows = double[kPairRows][PairBlock::kTile];
 
-// The distances of the block's pairs [q0, q0 + n) from their rows.
-[[gnu::always_inline]] inline void measure_distances(PairBlock& block, std::size_t q0, std::size_t n) {
-    const double *xi = block.rows_i[kX], *yi = block.rows_i[kY], *xj = block.rows_j[kX], *yj = block.rows_j[kY];
+// The rows of pairs [q0, q0 + n) (n <= 8) from their discs' fields, di[f][l]
+// and dj[f][l] for pair q0 + l.
+[[gnu::always_inline]] inline void pair_rows(const double (&di)[kDiscFields][8], const double (&dj)[kDiscFields][8],
+                                             std::size_t n, TileRows& rows, std::size_t q0) {
 #pragma omp simd
-    for (std::size_t q = q0; q < q0 + n; ++q) {
-        const double dx = xj[q] - xi[q], dy = yj[q] - yi[q];
+    for (std::size_t l = 0; l < n; ++l) {
+        const double dx = dj[kX][l] - di[kX][l], dy = dj[kY][l] - di[kY][l];
         const double dist_sq = dx * dx + dy * dy;
         const double dist = std::sqrt(dist_sq);
-        block.dist_sq_m2[q] = dist_sq;
-        block.dist_m[q] = dist;
-        block.inverse_dist_per_m[q] = 1.0 / dist;
+        rows[kSepX][q0 + l] = dx, rows[kSepY][q0 + l] = dy;
+        rows[kDvx][q0 + l] = dj[kVx][l] - di[kVx][l], rows[kDvy][q0 + l] = dj[kVy][l] - di[kVy][l];
+        rows[kSpin][q0 + l] = di[kW][l] * di[kR][l] + dj[kW][l] * dj[kR][l];
+        rows[kSumR][q0 + l] = di[kR][l] + dj[kR][l];
+        rows[kDistSq][q0 + l] = dist_sq, rows[kDist][q0 + l] = dist, rows[kInverseDist][q0 + l] = 1.0 / dist;
     }
 }
 
-// The rows of a tile's m pairs (discs first[q] and second[q]) and their
-// distances, eight pairs at a time, the last eight padded with the tile's
+// The rows of pairs [q0, q0 + 8), of discs i8[l] and j8[l], from their records.
+[[gnu::always_inline]] inline void load_pair_rows(const DiscRecords& records, const std::int32_t i8[8],
+                                                  const std::int32_t j8[8], TileRows& rows, std::size_t q0) {
+#if defined(__AVX512F__)
+    const double *rec_i[8], *rec_j[8];
+    for (int l = 0; l < 8; ++l) {
+        rec_i[l] = records[static_cast<std::size_t>(i8[l])].field;
+        rec_j[l] = records[static_cast<std::size_t>(j8[l])].field;
+    }
+    __m512d di[kDiscFields], dj[kDiscFields];
+    gather6(rec_i, di);
+    gather6(rec_j, dj);
+    // pair_rows, eight lanes at once: the same operations in the same order.
+    const __m512d dx = _mm512_sub_pd(dj[kX], di[kX]), dy = _mm512_sub_pd(dj[kY], di[kY]);
+    const __m512d dist_sq = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+    const __m512d dist = _mm512_sqrt_pd(dist_sq);
+    _mm512_store_pd(rows[kSepX] + q0, dx);
+    _mm512_store_pd(rows[kSepY] + q0, dy);
+    _mm512_store_pd(rows[kDvx] + q0, _mm512_sub_pd(dj[kVx], di[kVx]));
+    _mm512_store_pd(rows[kDvy] + q0, _mm512_sub_pd(dj[kVy], di[kVy]));
+    _mm512_store_pd(rows[kSpin] + q0, _mm512_add_pd(_mm512_mul_pd(di[kW], di[kR]), _mm512_mul_pd(dj[kW], dj[kR])));
+    _mm512_store_pd(rows[kSumR] + q0, _mm512_add_pd(di[kR], dj[kR]));
+    _mm512_store_pd(rows[kDistSq] + q0, dist_sq);
+    _mm512_store_pd(rows[kDist] + q0, dist);
+    _mm512_store_pd(rows[kInverseDist] + q0, _mm512_div_pd(_mm512_set1_pd(1.0), dist));
+#else
+    double di[kDiscFields][8], dj[kDiscFields][8];
+    for (int l = 0; l < 8; ++l)
+        for (int f = 0; f < kDiscFields; ++f) {
+            di[f][l] = records[static_cast<std::size_t>(i8[l])].field[f];
+            dj[f][l] = records[static_cast<std::size_t>(j8[l])].field[f];
+        }
+    pair_rows(di, dj, 8, rows, q0);
+#endif
+}
+
+// The rows of a tile's m pairs (discs first[q] and second[q]), eight pairs
+// at a time, the last eight padded with the tile's
 // first pair. Where ReachesPast, a pair reaching disc end_disc or beyond reads
 // its first disc twice, and is not used.
 template <bool ReachesPast>
@@ -67,9 +92,7 @@ void lay_out_tile(const DiscRecords& records, const std::int32_t* first, const s
             }
             i8 = padded_i, j8 = padded_j;
         }
-        load_disc_rows(records, i8, block.rows_i, q0);
-        load_disc_rows(records, j8, block.rows_j, q0);
-        measure_distances(block, q0, 8);
+        load_pair_rows(records, i8, j8, block.rows, q0);
     }
 }
 
@@ -79,10 +102,9 @@ void lay_out_tile(const DiscRecords& records, const std::int32_t* first, const s
 template <bool ReachesPast>
 [[gnu::always_inline]] inline void evaluate_tile(const bonds::LawParams& law_params, double dt_s, double* es, std::size_t first_pair, std::size_t m,
                    const PairForces* kept, PairBlock& block, std::size_t at) {
-    const double *xi = block.rows_i[kX], *yi = block.rows_i[kY], *vxi = block.rows_i[kVx];
-    const double *vyi = block.rows_i[kVy], *wi = block.rows_i[kW], *ri = block.rows_i[kR];
-    const double *xj = block.rows_j[kX], *yj = block.rows_j[kY], *vxj = block.rows_j[kVx];
-    const double *vyj = block.rows_j[kVy], *wj = block.rows_j[kW], *rj = block.rows_j[kR];
+    const double *sep_x = block.rows[kSepX], *sep_y = block.rows[kSepY], *dvx = block.rows[kDvx];
+    const double *dvy = block.rows[kDvy], *spin = block.rows[kSpin], *sum_r = block.rows[kSumR];
+    const double *dist_sq = block.rows[kDistSq], *dist = block.rows[kDist], *inverse_dist = block.rows[kInverseDist];
     const std::int64_t *intact = block.bonded, *reaches = block.reaches_past_end;
     double *nx = block.forces[kNx], *ny = block.forces[kNy], *fn = block.forces[kFn], *fs = block.forces[kFs];
     double *cn = block.forces[kCn], *cs = block.forces[kCs];
@@ -100,15 +122,13 @@ template <bool ReachesPast>
 #pragma omp simd reduction(+ : touching) reduction(| : any_failed)
     for (std::size_t q = 0; q < m; ++q) {
         const bool reaches_past_end = ReachesPast && reaches[q] != 0;
-        const double dist_sq = block.dist_sq_m2[q];
-        const bonds::DiscPairKinematics k =
-            bonds::disc_disc_kinematics({xi[q], yi[q]}, {xj[q], yj[q]}, {vxi[q], vyi[q]}, {vxj[q], vyj[q]}, wi[q],
-                                        wj[q], ri[q], rj[q], block.dist_m[q], block.inverse_dist_per_m[q]);
+        const bonds::DiscPairKinematics k = bonds::disc_disc_kinematics_from(
+            {sep_x[q], sep_y[q]}, {dvx[q], dvy[q]}, spin[q], sum_r[q], dist[q], inverse_dist[q]);
         const bool bonded = intact[q] != 0;
         const SelectedForce f = select_pair_force(law, k.kin.delta_m, k.kin.sum_radii_m, k.kin.vn_m_per_s,
                                                   k.kin.vt_m_per_s, dt_s, es[q], bonded);
         // A pair that does not act adds nothing: its forces and dashpots are zero.
-        const bool adds = pair_acts(bonded, dist_sq, k.kin.sum_radii_m);
+        const bool adds = pair_acts(bonded, dist_sq[q], k.kin.sum_radii_m);
         nx[q] = reaches_past_end ? knx[q] : k.frame.n.x;
         ny[q] = reaches_past_end ? kny[q] : k.frame.n.y;
         fn[q] = reaches_past_end ? kfn[q] : adds ? f.fn_N : 0.0;
@@ -168,17 +188,19 @@ void evaluate_listed_pairs(const bonds::LawParams& law, double dt_s, const Discs
     const DiscFieldArrays arrays(d);
     const double* const* fields = arrays.field;
     std::vector<double>& springs = list.springs_N();
-    for (std::size_t q = 0; q < m; ++q) {
-        const auto p = static_cast<std::size_t>(pairs[q]);
-        const auto i = static_cast<std::size_t>(list.first_discs()[p]), j = static_cast<std::size_t>(list.second_discs()[p]);
-        for (int f = 0; f < kDiscFields; ++f) {
-            block.rows_i[f][q] = fields[f][i];
-            block.rows_j[f][q] = fields[f][j];
+    for (std::size_t q0 = 0; q0 < m; q0 += 8) {
+        double di[kDiscFields][8], dj[kDiscFields][8];
+        const std::size_t n = std::min<std::size_t>(8, m - q0);
+        for (std::size_t l = 0; l < n; ++l) {
+            const auto p = static_cast<std::size_t>(pairs[q0 + l]);
+            const auto i = static_cast<std::size_t>(list.first_discs()[p]);
+            const auto j = static_cast<std::size_t>(list.second_discs()[p]);
+            for (int f = 0; f < kDiscFields; ++f) di[f][l] = fields[f][i], dj[f][l] = fields[f][j];
+            block.bonded[q0 + l] = intact[p];
+            block.springs_N[q0 + l] = springs[p];
         }
-        block.bonded[q] = intact[p];
-        block.springs_N[q] = springs[p];
+        pair_rows(di, dj, n, block.rows, q0);
     }
-    measure_distances(block, 0, m);
     evaluate_tile<false>(law, dt_s, block.springs_N, 0, m, nullptr, block, 0);
     for (std::size_t q = 0; q < m; ++q) springs[static_cast<std::size_t>(pairs[q])] = block.springs_N[q];
 }

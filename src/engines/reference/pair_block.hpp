@@ -20,22 +20,24 @@ namespace soilbin::reference {
 // The per-pair results of one block of listed pairs that the sweep needs
 // besides the forces (which go to the thread's PairRing): entry q is pair
 // first + q.
+// What the law takes of a pair (bonds::disc_disc_kinematics_from), found as
+// its discs are laid out side by side, where the divider runs beside the
+// transposes instead of holding up the law: the separation x_j - x_i (m), the
+// relative velocity v_j - v_i (m/s), w_i r_i + w_j r_j (m/s), r_i + r_j (m),
+// the squared distance (m^2), the distance (m) and its inverse (1/m).
+enum PairRow { kSepX, kSepY, kDvx, kDvy, kSpin, kSumR, kDistSq, kDist, kInverseDist, kPairRows };
+
 struct PairBlock {
     // As wide as a double, so that the law's loop keeps eight pairs to a vector.
     std::vector<std::int64_t> failed;  // a bonds::FailureMode, on the step the bond breaks
     std::int64_t touching_pairs = 0;    // the block's pairs whose discs overlap (this thread's pairs)
     bool any_failed = false;
-    // The discs of kTile pairs at a time, field by field (disc_records.hpp): i's and j's.
+    // kTile pairs at a time: what the law takes of each (PairRow by PairRow);
+    // 1 where the bond holds; 1 where the pair reaches past the thread's discs.
     static constexpr std::size_t kTile = 64;
-    alignas(64) double rows_i[kDiscFields][kTile];
-    alignas(64) double rows_j[kDiscFields][kTile];
-    // The tile's pairs: 1 where the bond holds; 1 where the pair reaches past the thread's discs.
+    alignas(64) double rows[kPairRows][kTile];
     alignas(64) std::int64_t bonded[kTile], reaches_past_end[kTile];
     alignas(64) double springs_N[kTile];  // the tangential springs of pairs taken from anywhere in the list
-    // The tile's squared distances (m^2), distances (m) and their inverses
-    // (1/m), found as the rows are laid out: there the divider runs beside
-    // the transposes instead of holding up the law.
-    alignas(64) double dist_sq_m2[kTile], dist_m[kTile], inverse_dist_per_m[kTile];
     // The tile's forces, field by field, before they go into the ring's records.
     alignas(64) double forces[kPairFields][kTile];
 
