@@ -325,9 +325,7 @@ double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const Blo
     const std::uint8_t* prescribed = d.prescribed.data() + first;
     double *vx = d.vx_m_per_s.data() + first, *vy = d.vy_m_per_s.data() + first, *w = d.w_rad_per_s.data() + first;
     double *x = d.x_m.data() + first, *y = d.y_m.data() + first, *angle = d.angle_rad.data() + first;
-    std::copy_n(fx, n, d.fx_N.data() + first);
-    std::copy_n(fy, n, d.fy_N.data() + first);
-    std::copy_n(torque, n, d.torque_Nm.data() + first);
+    double *fx_out = d.fx_N.data() + first, *fy_out = d.fy_N.data() + first, *torque_out = d.torque_Nm.data() + first;
     const double *x0 = list_.x_at_refresh() + first, *y0 = list_.y_at_refresh() + first;
     const double dt = dt_s_;
     double worst_sq = 0.0;
@@ -339,6 +337,7 @@ double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const Blo
         const bonds::DampingMatrix damping{xx[b], xy[b], yy[b], xw[b], yw[b], ww[b]};
         const bonds::VelocityIncrement du =
             bonds::implicit_increment(m[b], inertia[b], damping, fx[b], fy[b], torque[b], dt);
+        fx_out[b] = fx[b], fy_out[b] = fy[b], torque_out[b] = torque[b];  // the step's loads, for observers
         const bool held = held_flag[b] != 0;  // keeps its velocity
         // The new velocities and places from registers: reading them back from their (masked) stores stalls.
         const double vx_b = held ? vx[b] : vx[b] + du.dvx_m_per_s;
