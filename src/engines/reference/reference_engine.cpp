@@ -407,7 +407,7 @@ nlohmann::json ReferenceEngine::details() const {
                  return first;
              }()},
             {"verlet_skin_m", list_.skin_m()}, {"max_span_discs", list_.max_span()},
-            {"pair_ring_slots", incidence_.ring_size()}, {"active_skin_m", list_.active_skin_m()},
+            {"pair_ring_slots", incidence_.ring_size()}, {"discs_near_walls_or_tools", rigid_.near_any().size()}, {"active_skin_m", list_.active_skin_m()},
             {"damping_scheme", implicit_damping_ ? "implicit_per_disc" : "explicit_paper"}};
 }
 
