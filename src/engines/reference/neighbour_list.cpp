@@ -275,7 +275,7 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
         for (std::size_t k = first; k < end; ++k) {
             int cx, cy;
             grid.cell_of(d, k, cx, cy);
-            cell_index_[k] = cy * grid.nx + cx;
+            cell_index_[k] = cx * grid.ny + cy;  // column by column, as the discs are numbered (strips)
             ++fill[cell_index_[k]];
         }
 #pragma omp barrier
@@ -388,13 +388,13 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, const BondState
         grid.cell_of(d, i, cx, cy);
         const auto self = static_cast<std::int32_t>(i);
         const double xi = x[i], yi = y[i], ri = r[i];
-        // The three cells of a row of the grid are one run of the cell
+        // The three cells of a column of the grid are one run of the cell
         // order; every disc of the three runs is tested, without a branch.
         std::size_t found = 0;
-        for (int gy = std::max(0, cy - 1); gy <= std::min(grid.ny - 1, cy + 1); ++gy) {
-            const int row = gy * grid.nx;
-            const std::int32_t run = cell_start[row + std::max(0, cx - 1)];
-            const std::int32_t run_end = cell_start[row + std::min(grid.nx - 1, cx + 1) + 1];
+        for (int gx = std::max(0, cx - 1); gx <= std::min(grid.nx - 1, cx + 1); ++gx) {
+            const int column = gx * grid.ny;
+            const std::int32_t run = cell_start[column + std::max(0, cy - 1)];
+            const std::int32_t run_end = cell_start[column + std::min(grid.ny - 1, cy + 1) + 1];
             std::int32_t s = run;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
             // Eight at a time, the kept ones packed to the front.
