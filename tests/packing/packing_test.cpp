@@ -13,12 +13,7 @@ using namespace soilbin;
 
 namespace {
 Scenario lattice_scenario() {
-    Scenario s = testing::paper_soil_scenario();
-    s.bin.width_m = 0.2;
-    s.bin.depth_m = 0.1;
-    s.packing.kind = PackingKind::lattice;
-    s.packing.fractions = {0.25, 0.75};
-    s.packing.fill_height_m = 0.1;
+    Scenario s = testing::lattice_scenario(0.2, 0.1, 0.1, {0.25, 0.75});
     s.run.seed = 3;
     return s;
 }

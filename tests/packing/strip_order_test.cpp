@@ -24,15 +24,8 @@ using namespace soilbin;
 
 namespace {
 
-Scenario paper_bin_lattice() {
-    Scenario s = testing::paper_soil_scenario();
-    s.bin.width_m = 1.60;
-    s.bin.depth_m = 0.40;
-    s.packing.kind = PackingKind::lattice;
-    s.packing.fractions = {0.05, 0.95};  // the paper scenarios' mix
-    s.packing.fill_height_m = 0.40;
-    return s;
-}
+// The paper's bin, filled with the paper scenarios' mix.
+Scenario paper_bin_lattice() { return testing::lattice_scenario(1.60, 0.40, 0.40, {0.05, 0.95}); }
 
 using DiscValues = std::tuple<double, double, double, double, double, double, double, double, double, int, int>;
 

@@ -3,6 +3,8 @@
 // (micro cases), in a bin large enough that the walls stay out of the way.
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "scenario/scenario.hpp"
 #include "state/world.hpp"
@@ -27,6 +29,19 @@ inline Scenario paper_soil_scenario() {
     s.contact.friction_deg = 50.9;            // phi
     s.contact.cohesion_N = 65.9;              // C
     s.contact.dc = 0.005;                     // d_c
+    return s;
+}
+
+// Table 2's soil in a bin of width_m x depth_m filled to fill_height_m with a
+// lattice of the two element types in the given fractions.
+inline Scenario lattice_scenario(double width_m, double depth_m, double fill_height_m,
+                                 std::vector<double> fractions) {
+    Scenario s = paper_soil_scenario();
+    s.bin.width_m = width_m;
+    s.bin.depth_m = depth_m;
+    s.packing.kind = PackingKind::lattice;
+    s.packing.fractions = std::move(fractions);
+    s.packing.fill_height_m = fill_height_m;
     return s;
 }
 
