@@ -72,10 +72,10 @@ using TileRows = double[kPairRows][PairBlock::kTile];
 #endif
 }
 
-// The rows of a tile's m pairs (discs first[q] and second[q]), eight pairs
-// at a time, the last eight padded with the tile's
-// first pair. Where ReachesPast, a pair reaching disc end_disc or beyond reads
-// its first disc twice, and is not used.
+// The rows of a tile's m pairs (discs first[q] and second[q]), eight pairs at
+// a time, the last eight padded with the tile's first pair. Where
+// ReachesPast, a pair reaching disc end_disc or beyond reads its first disc
+// twice, and is not used.
 template <bool ReachesPast>
 void lay_out_tile(const DiscRecords& records, const std::int32_t* first, const std::int32_t* second, std::size_t m,
                   std::size_t end_disc, PairBlock& block) {
@@ -97,8 +97,8 @@ void lay_out_tile(const DiscRecords& records, const std::int32_t* first, const s
 }
 
 // Pairs [first_pair, first_pair + m) of the list (m <= PairBlock::kTile), with
-// their discs' fields in the block's rows, into the block's forces (then the
-// ring's records) and its entries from `at` on.
+// their rows in the block's, into the block's forces (then the ring's
+// records) and its entries from `at` on.
 template <bool ReachesPast>
 [[gnu::always_inline]] inline void evaluate_tile(const bonds::LawParams& law_params, double dt_s, double* es, std::size_t first_pair, std::size_t m,
                    const PairForces* kept, PairBlock& block, std::size_t at) {

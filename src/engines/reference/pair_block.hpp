@@ -1,7 +1,8 @@
 #pragma once
 // One block of listed pairs through the law, several pairs at a time: the
-// pairs' discs laid out field by field from their records (disc_records.hpp),
-// then the kinematics (bonds::disc_disc_kinematics) and the law
+// pairs' discs laid out field by field from their records (disc_records.hpp)
+// and what the law takes of each pair found from them (PairRow), then the
+// kinematics (bonds::disc_disc_kinematics_from) and the law
 // (select_law.hpp) of each pair, with no branch, into the thread's PairRing,
 // from which each disc then sums its pairs (pair_sums.hpp). The lanes do the scalar
 // operations in the scalar order, so every number is the one a pair-by-pair

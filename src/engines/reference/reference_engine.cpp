@@ -406,8 +406,10 @@ nlohmann::json ReferenceEngine::details() const {
                  for (std::size_t t = 0; t < split_.threads(); ++t) first.push_back(split_.first(t));
                  return first;
              }()},
-            {"verlet_skin_m", list_.skin_m()}, {"max_span_discs", list_.max_span()},
-            {"pair_ring_slots", incidence_.ring_size()}, {"discs_near_walls_or_tools", rigid_.near_any().size()}, {"active_skin_m", list_.active_skin_m()},
+            {"verlet_skin_m", list_.skin_m()}, {"active_skin_m", list_.active_skin_m()},
+            // The window the rings hold: the farthest a pair reaches, in discs, and the pair ring's size.
+            {"max_span_discs", list_.max_span()}, {"pair_ring_slots", incidence_.ring_size()},
+            {"discs_near_walls_or_tools", rigid_.near_any().size()},
             {"damping_scheme", implicit_damping_ ? "implicit_per_disc" : "explicit_paper"}};
 }
 
