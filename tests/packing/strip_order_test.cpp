@@ -27,13 +27,15 @@ namespace {
 // The paper's bin, filled with the paper scenarios' mix.
 Scenario paper_bin_lattice() { return testing::lattice_scenario(1.60, 0.40, 0.40, {0.05, 0.95}); }
 
-using DiscValues = std::tuple<double, double, double, double, double, double, double, double, double, int, int>;
+using DiscValues = std::tuple<double, double, double, double, double, double, double, double, double, double,
+                              double, double, int, int>;
 
 std::vector<DiscValues> values_of(const Discs& d) {
     std::vector<DiscValues> v;
     for (std::size_t k = 0; k < d.size(); ++k)
         v.emplace_back(d.x_m[k], d.y_m[k], d.vx_m_per_s[k], d.vy_m_per_s[k], d.w_rad_per_s[k], d.angle_rad[k],
-                       d.r_m[k], d.m_kg[k], d.inertia_kgm2[k], d.type[k], d.prescribed[k]);
+                       d.r_m[k], d.m_kg[k], d.inertia_kgm2[k], d.fx_N[k], d.fy_N[k], d.torque_Nm[k], d.type[k],
+                       d.prescribed[k]);
     return v;
 }
 
@@ -51,9 +53,12 @@ TEST_CASE("strip order moves each disc's numbers together: strips left to right,
     Scenario s = paper_bin_lattice();
     s.bin.width_m = 0.30;
     Discs d = lattice_packing(s);
-    for (std::size_t k = 0; k < d.size(); ++k) {  // every field different
-        d.vx_m_per_s[k] = 0.001 * static_cast<double>(k);
-        d.w_rad_per_s[k] = -static_cast<double>(k);
+    for (std::size_t k = 0; k < d.size(); ++k) {  // every field different from disc to disc
+        const double a = static_cast<double>(k);
+        d.vx_m_per_s[k] = 0.001 * a, d.vy_m_per_s[k] = -0.002 * a, d.w_rad_per_s[k] = -a;
+        d.angle_rad[k] = a;  // also the disc's number before
+        d.m_kg[k] += 1e-9 * a, d.inertia_kgm2[k] += 1e-12 * a;
+        d.fx_N[k] = 3.0 * a, d.fy_N[k] = -5.0 * a, d.torque_Nm[k] = 7.0 * a;
         d.prescribed[k] = k % 7 == 0;
     }
     std::vector<DiscValues> before = values_of(d);
@@ -72,6 +77,7 @@ TEST_CASE("strip order moves each disc's numbers together: strips left to right,
         INFO("disc " << k);
         REQUIRE(strip(k) <= strip(k + 1));
         if (strip(k) == strip(k + 1)) REQUIRE(d.y_m[k] <= d.y_m[k + 1]);
+        if (strip(k) == strip(k + 1) && d.y_m[k] == d.y_m[k + 1]) REQUIRE(d.angle_rad[k] < d.angle_rad[k + 1]);
     }
 }
 

@@ -72,10 +72,10 @@ void NeighbourList::link_bonds(const Discs& discs, const bonds::BondTable& table
     if (discs.size() != x_at_build_.size()) update(discs, true, -1.0, &table);
     keep_active_history();
     // The bonds in (i, j) order, the list's (installed bonds already are; a
-    // renumbered bed's need not be).
+    // renumbered bed's need not be); of two bonds of one pair the later wins, as before.
     std::vector<std::int32_t> by_pair(table.size());
     std::iota(by_pair.begin(), by_pair.end(), 0);
-    std::sort(by_pair.begin(), by_pair.end(), [&](std::int32_t a, std::int32_t b) {
+    std::stable_sort(by_pair.begin(), by_pair.end(), [&](std::int32_t a, std::int32_t b) {
         return std::pair(table.first(a), table.second(a)) < std::pair(table.first(b), table.second(b));
     });
     std::size_t p = 0;

@@ -18,9 +18,6 @@
 
 namespace soilbin::reference {
 
-// The per-pair results of one block of listed pairs that the sweep needs
-// besides the forces (which go to the thread's PairRing): entry q is pair
-// first + q.
 // What the law takes of a pair (bonds::disc_disc_kinematics_from), found as
 // its discs are laid out side by side, where the divider runs beside the
 // transposes instead of holding up the law: the separation x_j - x_i (m), the
@@ -28,6 +25,9 @@ namespace soilbin::reference {
 // the squared distance (m^2), the distance (m) and its inverse (1/m).
 enum PairRow { kSepX, kSepY, kDvx, kDvy, kSpin, kSumR, kDistSq, kDist, kInverseDist, kPairRows };
 
+// The per-pair results of one block of listed pairs that the sweep needs
+// besides the forces (which go to the thread's PairRing): entry q is pair
+// first + q.
 struct PairBlock {
     // As wide as a double, so that the law's loop keeps eight pairs to a vector.
     std::vector<std::int64_t> failed;  // a bonds::FailureMode, on the step the bond breaks

@@ -36,6 +36,8 @@ namespace soilbin::reference {
     }
 }
 
+#if defined(__AVX512DQ__)  // the 128-bit inserts and extracts
+#define SOILBIN_GATHER6 1
 // Fields 0-5 of eight 64-byte records (rec[l] points at record l's first
 // field) side by side: out[f][l] = rec[l][f]. The records' halves are put
 // together by the loads (an insert from memory runs on either vector port),
@@ -86,6 +88,7 @@ namespace soilbin::reference {
     };
     put_quarters(even, 0, 2, 4, 6), put_quarters(odd, 1, 3, 5, 7);
 }
+#endif
 
 }  // namespace soilbin::reference
 #endif
