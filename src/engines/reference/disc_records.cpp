@@ -1,6 +1,6 @@
 #include "engines/reference/disc_records.hpp"
 
-#include "engines/reference/transpose8.hpp"
+#include "engines/reference/record_rows.hpp"
 
 namespace soilbin::reference {
 
@@ -8,14 +8,14 @@ void copy_disc_records(const Discs& d, std::size_t first, std::size_t end, DiscR
     const DiscFieldArrays arrays(d);
     const double* const* fields = arrays.field;
     std::size_t k = first;
-#if defined(__AVX512F__)
+#if defined(SOILBIN_GATHER6)
     // Eight at a time: one load per field, turned round into eight records.
     for (; k + 8 <= end; k += 8) {
-        __m512d in[8], out[8];
+        __m512d in[kDiscFields];
         for (int f = 0; f < kDiscFields; ++f) in[f] = _mm512_loadu_pd(fields[f] + k);
-        in[6] = in[7] = _mm512_setzero_pd();
-        transpose8(in, out);
-        for (std::size_t l = 0; l < 8; ++l) _mm512_store_pd(records[k + l].field, out[l]);
+        double* rec[8];
+        for (std::size_t l = 0; l < 8; ++l) rec[l] = records[k + l].field;
+        scatter6(in, rec);
     }
 #endif
     for (; k < end; ++k)

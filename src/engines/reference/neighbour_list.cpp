@@ -8,7 +8,7 @@
 #include <omp.h>
 
 #if defined(__AVX512F__)
-#include "engines/reference/transpose8.hpp"  // immintrin.h, its GCC warnings silenced
+#include "engines/reference/record_rows.hpp"  // immintrin.h, its GCC warnings silenced
 #endif
 
 #include "engines/reference/resize_with_room.hpp"

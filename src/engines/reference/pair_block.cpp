@@ -6,7 +6,7 @@
 #include "bonds/pair_kinematics.hpp"
 #include "engines/common/disc_loads.hpp"
 #include "engines/reference/select_law.hpp"
-#include "engines/reference/transpose8.hpp"
+#include "engines/reference/record_rows.hpp"
 
 namespace soilbin::reference {
 

@@ -29,7 +29,7 @@ struct PairForces {
 
 // A pair's forces in one 64-byte record, so that a disc's sum fetches a pair
 // with a load or two; eight such records turned round (gather6 in
-// transpose8.hpp) give eight discs' sums their rows side by side
+// record_rows.hpp) give eight discs' sums their rows side by side
 // (pair_sums.cpp).
 enum PairField { kNx, kNy, kFn, kFs, kCn, kCs, kPairFields };
 struct alignas(64) PairRecord {

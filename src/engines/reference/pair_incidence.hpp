@@ -35,9 +35,8 @@ public:
     std::size_t rows(std::size_t g) const { return static_cast<std::size_t>(rows_[g]); }
     const std::int32_t* row_slots(std::size_t g) const { return row_slots_.data() + row_start_[g]; }
     // Per disc (kLanes per group, zero past the last disc): how many pairs
-    // from lower discs, and how many of its own.
+    // from lower discs (a row t < count is such a pair, the disc its second).
     const std::int32_t* lower_counts() const { return lower_.data(); }
-    const std::int32_t* own_counts() const { return own_.data(); }
 
     // Disc k's pairs in its sum's order: each(ring slot, whether k is the pair's second disc).
     template <class Each>

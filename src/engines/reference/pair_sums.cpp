@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
-#include "engines/reference/transpose8.hpp"  // immintrin.h, its GCC warnings silenced
+#include "engines/reference/record_rows.hpp"  // immintrin.h, its GCC warnings silenced
 #endif
 #if defined(SOILBIN_GATHER6) && defined(__AVX512VL__)
 #define SOILBIN_PAIR_SUMS_AVX512 1
