@@ -42,15 +42,26 @@ public:
     std::int64_t tool_builds() const { return tool_builds_; }
 
 private:
-    void find_near_any();
+    // A tool's pieces' bounding boxes (at its nominal position, m), side by side.
+    struct PieceBoxes {
+        std::vector<double> lo_x, lo_y, hi_x, hi_y;
+        void assign(const Tool& tool);
+        std::uint64_t near(Vec2 c, double reach_m, bool& any) const;
+    };
+    void find(const BinSettings* bin, const Discs& discs, const std::vector<Tool>& tools,
+              std::vector<std::vector<double>>* wall_es_N, std::vector<std::vector<double>>& tool_es_N);
 
     double skin_m_;
     std::vector<std::uint8_t> near_wall_;
     std::vector<std::vector<std::int32_t>> tool_slot_, tool_discs_;
     std::vector<std::vector<std::uint64_t>> tool_pieces_;  // per tool, by slot
     std::vector<std::int32_t> near_any_;
-    std::vector<std::uint8_t> near_;           // a rebuild's scratch, per disc: whether it may touch the tool
-    std::vector<std::uint64_t> near_pieces_;   // and which of its pieces
+    // A rebuild's scratch: per tool and disc, which pieces it may touch; per
+    // tool, its box and its pieces'; per thread, what it keeps (then where it writes).
+    std::vector<std::vector<std::uint64_t>> near_pieces_;
+    std::vector<Box> wholes_;
+    std::vector<PieceBoxes> boxes_;
+    std::vector<std::size_t> counts_;
     std::vector<Vec2> tool_offset_at_build_m_;
     std::int64_t tool_builds_ = 0;
 };

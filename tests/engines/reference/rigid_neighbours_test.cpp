@@ -5,10 +5,13 @@
 // rebuilt on its own; the tool moves at most a skin between its lists.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <numbers>
 #include <random>
+
+#include <omp.h>
 
 #include "engines/reference/rigid_neighbours.hpp"
 #include "geometry/rigid_surfaces.hpp"
@@ -91,4 +94,69 @@ TEST_CASE("A tool's list keeps every disc, and every piece of the disc's, that c
     }
     CHECK(touching > 1000);                   // the comparison saw contacts
     CHECK(with_few_pieces > 10 * listed);     // and most listed discs try only a few of the 17 pieces
+}
+
+TEST_CASE("The rigid lists hold exactly the discs near each surface, in disc order, on any number of threads") {
+    const Scenario scenario =
+        load_scenario(std::string(SOILBIN_SOURCE_DIR) + "/scenarios/paper/two-curved-shanks.toml");
+    std::vector<Tool> tools = tools_at_start(scenario);
+    tools.back().offset_m = {0.002, -0.001};  // a tool away from its nominal place
+    // Discs over the whole bin, walls and both tools included.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> x(-0.81, 0.81), y(-0.41, 0.02), r(0.0035, 0.004);
+    Discs d;
+    for (int k = 0; k < 6000; ++k) {
+        d.x_m.push_back(x(rng));
+        d.y_m.push_back(y(rng));
+        d.r_m.push_back(r(rng));
+    }
+    // What each list should hold, disc by disc (rigid_neighbours.hpp's margins: a skin, two for tools).
+    std::vector<std::uint8_t> expected_wall(d.size());
+    std::vector<std::vector<std::uint64_t>> expected_pieces(tools.size(), std::vector<std::uint64_t>(d.size(), 0));
+    std::vector<std::int32_t> expected_any;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+        const auto walls = wall_surfaces(scenario.bin, d.position(k));
+        for (const SurfaceContact& w : walls) expected_wall[k] |= w.gap_m < d.r_m[k] + kSkin_m;
+        bool any = expected_wall[k] != 0;
+        for (std::size_t t = 0; t < tools.size(); ++t) {
+            const double reach_m = d.r_m[k] + 2.0 * kSkin_m;
+            if (!tool_box(tools[t]).near(d.position(k), reach_m)) continue;
+            for (std::size_t p = 0; p < tools[t].piece_boxes_m.size(); ++p)
+                if (tools[t].piece_boxes_m[p].near(d.position(k) - tools[t].offset_m, reach_m))
+                    expected_pieces[t][k] |= std::uint64_t{1} << p;
+            any = any || expected_pieces[t][k] != 0;
+        }
+        if (any) expected_any.push_back(static_cast<std::int32_t>(k));
+    }
+    REQUIRE(std::count(expected_wall.begin(), expected_wall.end(), 1) > 50);
+    REQUIRE(expected_any.size() > 500);
+
+    const int threads_before = omp_get_max_threads();
+    for (const int threads : {1, 2, 3}) {
+        omp_set_num_threads(threads);
+        INFO(threads << " threads");
+        std::vector<std::vector<double>> wall_es(kWallCount, std::vector<double>(d.size(), 1.0));
+        std::vector<std::vector<double>> tool_es(tools.size(), std::vector<double>(d.size(), 1.0));
+        reference::RigidNeighbours rigid(kSkin_m);
+        rigid.rebuild(scenario.bin, d, tools, wall_es, tool_es);
+        CHECK(rigid.near_any() == expected_any);
+        for (std::size_t k = 0; k < d.size(); ++k) {
+            CHECK(rigid.near_wall(k) == (expected_wall[k] != 0));
+            CHECK((wall_es[0][k] == 1.0) == (expected_wall[k] != 0));  // a disc left out forgets its history
+        }
+        for (std::size_t t = 0; t < tools.size(); ++t) {
+            std::vector<std::int32_t> listed;
+            for (std::size_t k = 0; k < d.size(); ++k) {
+                const std::int32_t slot = rigid.tool_slot(t, k);
+                CHECK((slot >= 0) == (expected_pieces[t][k] != 0));
+                CHECK((tool_es[t][k] == 1.0) == (slot >= 0));
+                if (slot < 0) continue;
+                CHECK(slot == static_cast<std::int32_t>(listed.size()));
+                CHECK(rigid.tool_pieces(t, slot) == expected_pieces[t][k]);
+                listed.push_back(static_cast<std::int32_t>(k));
+            }
+            CHECK(rigid.tool_discs(t) == listed);
+        }
+    }
+    omp_set_num_threads(threads_before);
 }
