@@ -236,7 +236,7 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
     }
     for (auto* v : {&x_at_build_, &y_at_build_, &x_at_refresh_, &y_at_refresh_, &cell_x_, &cell_y_, &cell_r_})
         v->resize(n);
-    cell_index_.resize(n);
+    for (auto* v : {&cell_index_, &cell_column_, &cell_row_}) v->resize(n);
     cell_discs_.resize(n);
     found_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     std::vector<std::size_t>& offsets = part_offsets_;
@@ -275,6 +275,7 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
         for (std::size_t k = first; k < end; ++k) {
             int cx, cy;
             grid.cell_of(d, k, cx, cy);
+            cell_column_[k] = cx, cell_row_[k] = cy;
             cell_index_[k] = cx * grid.ny + cy;  // column by column, as the discs are numbered (strips)
             ++fill[cell_index_[k]];
         }
@@ -335,17 +336,19 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
             std::copy(mine.active_flag.begin(), mine.active_flag.end(), active_flag_.begin() + static_cast<std::ptrdiff_t>(p));
             std::copy(mine.intact_flag.begin(), mine.intact_flag.end(), intact_flag_.begin() + static_cast<std::ptrdiff_t>(p));
         } else {
-            for (std::size_t i = first, q = 0; i < end; ++i) {
-                a.first_pair[i] = p;
-                for (; q < mine.pairs.size() && static_cast<std::size_t>(mine.pairs[q].i) == i; ++q, ++p) {
-                    const PairEntry& e = mine.pairs[q];
-                    a.pairs[p] = e;
-                    a.es_N[p] = mine.es_N[q];
-                    a.intact[p] = mine.intact_flag[q];
-                    a.first_disc[p] = e.i, a.second_disc[p] = e.j;
-                    span = std::max(span, static_cast<std::size_t>(e.j - e.i));
-                }
+            const std::size_t m = mine.pairs.size();
+            for (std::size_t i = first; i < end; ++i) a.first_pair[i] = p + mine.first_of_disc[i - first];
+            std::copy(mine.pairs.begin(), mine.pairs.end(), a.pairs.begin() + static_cast<std::ptrdiff_t>(p));
+            std::copy(mine.es_N.begin(), mine.es_N.end(), a.es_N.begin() + static_cast<std::ptrdiff_t>(p));
+            std::copy(mine.intact_flag.begin(), mine.intact_flag.end(), a.intact.begin() + static_cast<std::ptrdiff_t>(p));
+            std::int32_t *first_disc = a.first_disc.data() + p, *second_disc = a.second_disc.data() + p;
+            std::int32_t widest = 0;
+            for (std::size_t q = 0; q < m; ++q) {
+                const PairEntry& e = mine.pairs[q];
+                first_disc[q] = e.i, second_disc[q] = e.j;
+                widest = std::max(widest, e.j - e.i);
             }
+            span = static_cast<std::size_t>(widest);
         }
 #pragma omp critical
         a.max_span = std::max(a.max_span, span);
@@ -369,6 +372,7 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, const BondState
     out.active_flag.clear();
     out.intact_flag.clear();
     out.active = 0;
+    out.first_of_disc.resize(end - first + 1);
     // Cursor into the previous list, sorted the same way.
     std::size_t old = static_cast<std::size_t>(
         std::lower_bound(pairs_.begin(), pairs_.end(), static_cast<std::int32_t>(first),
@@ -384,8 +388,7 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, const BondState
     std::int32_t* candidates = out.candidates.data();
     const double *cell_x = cell_x_.data(), *cell_y = cell_y_.data(), *cell_r = cell_r_.data();
     for (std::size_t i = first; i < end; ++i) {
-        int cx, cy;
-        grid.cell_of(d, i, cx, cy);
+        const int cx = cell_column_[i], cy = cell_row_[i];
         const auto self = static_cast<std::int32_t>(i);
         const double xi = x[i], yi = y[i], ri = r[i];
         // The three cells of a column of the grid are one run of the cell
@@ -423,6 +426,7 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, const BondState
                 found += static_cast<std::size_t>((j > self) & (dx * dx + dy * dy < cutoff * cutoff));
             }
         }
+        out.first_of_disc[i - first] = out.pairs.size();
         // By j (a handful: insertion).
         for (std::size_t a = 1; a < found; ++a) {
             const std::int32_t j = candidates[a];
@@ -451,6 +455,7 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, const BondState
             out.active += active;
         }
     }
+    out.first_of_disc[end - first] = out.pairs.size();
 }
 
 }  // namespace soilbin::reference

@@ -120,6 +120,7 @@ private:
         std::vector<double> es_N;
         std::vector<std::uint8_t> active_flag, intact_flag;
         std::size_t active = 0;
+        std::vector<std::size_t> first_of_disc;  // where each of the thread's discs' pairs start in `pairs`, and the end
         std::vector<std::int32_t> candidates;
     };
     // The active pairs, as the kernel reads them, and where each is listed.
@@ -160,6 +161,7 @@ private:
     bool listed_in_active_ = false;  // where not filtering: the listed pairs sit in active_, not in pairs_
     ActivePairs active_;
     std::vector<std::int32_t> cell_start_, cell_discs_, cell_index_;
+    std::vector<std::int32_t> cell_column_, cell_row_;  // each disc's cell, as Grid::cell_of gives it
     std::vector<double> cell_x_, cell_y_, cell_r_;  // the discs' places and radii in cell order
     std::vector<FoundPairs> found_;
     std::vector<std::int32_t> cell_fill_;  // per thread and cell: its discs' count, then where the next goes
