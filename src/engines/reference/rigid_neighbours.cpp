@@ -28,8 +28,9 @@ void RigidNeighbours::PieceBoxes::assign(const Tool& tool) {
     }
 }
 
-// Which of the pieces c is within reach_m of (Box::near's test, bit p for piece
-// p < 64), and whether it is of any, the pieces from 64 on included.
+// The pieces that c is within reach_m of (Box::near's test; bit p for piece
+// p < 64), and in `any` whether it is within reach of any piece at all, the
+// pieces from 64 on included.
 std::uint64_t RigidNeighbours::PieceBoxes::near(Vec2 c, double reach_m, bool& any) const {
     const std::size_t n = lo_x.size(), boxed = std::min<std::size_t>(n, 64);
     const double *lx = lo_x.data(), *ly = lo_y.data(), *hx = hi_x.data(), *hy = hi_y.data();
@@ -54,7 +55,8 @@ void RigidNeighbours::find(const BinSettings* bin, const Discs& d, const std::ve
     ++tool_builds_;
     const std::size_t n = d.size(), tool_count = tools.size();
     const double margin_m = 2.0 * skin_m_;
-    if (bin || near_wall_.size() != n) near_wall_.assign(n, 0);
+    if (bin) near_wall_.resize(n);  // every disc's flag is written below
+    else if (near_wall_.size() != n) near_wall_.assign(n, 0);
     // Refilled in place: a rebuild allocates nothing once the sizes settle.
     for (auto* v : {&tool_slot_, &tool_discs_}) v->resize(tool_count);
     tool_pieces_.resize(tool_count);
