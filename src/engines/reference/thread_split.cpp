@@ -18,7 +18,8 @@ void ThreadSplit::rebalance(const std::vector<double>& busy_s) {
     if (!(total_s > 0.0)) return;
     // Cost per disc is taken as even within each thread's range; each inner
     // boundary goes half way to where the cost before it is its share.
-    std::vector<std::size_t> next = first_;
+    std::vector<std::size_t>& next = next_;  // kept, so that a step allocates nothing
+    next = first_;
     std::size_t t = 0;
     double before_s = 0.0;  // cost of the ranges before thread t's
     for (std::size_t b = 1; b < threads; ++b) {
@@ -32,7 +33,7 @@ void ThreadSplit::rebalance(const std::vector<double>& busy_s) {
     }
     // Keep every range non-empty and in order.
     for (std::size_t b = 1; b < threads; ++b) next[b] = std::clamp(next[b], next[b - 1] + 1, first_.back() - (threads - b));
-    first_ = next;
+    first_.swap(next);
 }
 
 }  // namespace soilbin::reference

@@ -21,7 +21,7 @@ public:
     void rebalance(const std::vector<double>& busy_s);
 
 private:
-    std::vector<std::size_t> first_;
+    std::vector<std::size_t> first_, next_;
 };
 
 }  // namespace soilbin::reference
