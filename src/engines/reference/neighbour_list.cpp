@@ -236,7 +236,7 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
     }
     for (auto* v : {&x_at_build_, &y_at_build_, &x_at_refresh_, &y_at_refresh_, &cell_x_, &cell_y_, &cell_r_})
         v->resize(n);
-    for (auto* v : {&cell_index_, &cell_column_, &cell_row_}) v->resize(n);
+    for (auto* v : {&cell_column_, &cell_row_}) v->resize(n);
     cell_discs_.resize(n);
     found_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     std::vector<std::size_t>& offsets = part_offsets_;
@@ -272,12 +272,13 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
         // then puts them after the earlier threads' of each cell, so that a
         // cell's discs are in ascending order whatever the threads.
         std::int32_t* fill = cell_fill_.data() + thread * cells;
+        // Cells are numbered column by column, as the discs are (strips).
+        const auto cell_of_disc = [&](std::size_t k) { return cell_column_[k] * grid.ny + cell_row_[k]; };
         for (std::size_t k = first; k < end; ++k) {
             int cx, cy;
             grid.cell_of(d, k, cx, cy);
             cell_column_[k] = cx, cell_row_[k] = cy;
-            cell_index_[k] = cx * grid.ny + cy;  // column by column, as the discs are numbered (strips)
-            ++fill[cell_index_[k]];
+            ++fill[cell_of_disc(k)];
         }
 #pragma omp barrier
 #pragma omp single
@@ -292,7 +293,7 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
                 cell_start_[c + 1] = at;
             }
         }
-        for (std::size_t k = first; k < end; ++k) cell_discs_[static_cast<std::size_t>(fill[cell_index_[k]]++)] = static_cast<std::int32_t>(k);
+        for (std::size_t k = first; k < end; ++k) cell_discs_[static_cast<std::size_t>(fill[cell_of_disc(k)]++)] = static_cast<std::int32_t>(k);
 #pragma omp barrier
         // The discs' places and radii in the same order, so that the search reads them in a row.
         for (std::size_t s = first; s < end; ++s) {

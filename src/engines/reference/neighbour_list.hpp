@@ -98,8 +98,6 @@ public:
 private:
     struct Grid;
     struct BondState;
-    // One thread's share of a rebuild (a cache line of its own: it grows its
-    // vectors all the while).
     // The discs' bounding box (of their centres, m) and largest radius.
     struct Extent {
         double x_lo = HUGE_VAL, x_hi = -HUGE_VAL, y_lo = HUGE_VAL, y_hi = -HUGE_VAL, r_max = 0.0;
@@ -114,6 +112,8 @@ private:
             r_max = std::max(r_max, e.r_max);
         }
     };
+    // One thread's share of a rebuild (a cache line of its own: it grows its
+    // vectors all the while).
     struct alignas(64) FoundPairs {
         Extent extent;  // of the thread's discs
         std::vector<PairEntry> pairs;
@@ -160,7 +160,7 @@ private:
     bool filtering_ = true;
     bool listed_in_active_ = false;  // where not filtering: the listed pairs sit in active_, not in pairs_
     ActivePairs active_;
-    std::vector<std::int32_t> cell_start_, cell_discs_, cell_index_;
+    std::vector<std::int32_t> cell_start_, cell_discs_;
     std::vector<std::int32_t> cell_column_, cell_row_;  // each disc's cell, as Grid::cell_of gives it
     std::vector<double> cell_x_, cell_y_, cell_r_;  // the discs' places and radii in cell order
     std::vector<FoundPairs> found_;
