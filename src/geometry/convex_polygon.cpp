@@ -14,7 +14,7 @@ SurfaceContact closest_surface(std::span<const Vec2> v, Vec2 offset_m, Vec2 p) {
     bool inside = true;
     for (std::size_t k = 0; k < count; ++k) {
         const Vec2 a = v[k] + offset_m;
-        const Vec2 b = v[(k + 1) % count] + offset_m;
+        const Vec2 b = v[k + 1 == count ? 0 : k + 1] + offset_m;  // not %: a division per edge
         const Vec2 edge = b - a;
         const double len = length(edge);
         const Vec2 outward{edge.y / len, -edge.x / len};  // right of a CCW edge
