@@ -21,6 +21,11 @@ public:
     virtual void step() = 0;
     virtual World& world() = 0;
     virtual const World& world() const = 0;
+    // Whether the next steps leave each disc's load in world().discs (fx_N,
+    // fy_N, torque_Nm, of that step): on until told otherwise. A run asks for
+    // them only on the steps it samples; an engine may then skip writing them
+    // on the others, where they keep the values of the last step that did.
+    virtual void keep_disc_loads(bool keep) { (void)keep; }
     // Engine-specific facts for summary.json (e.g. neighbour-list rebuilds).
     virtual nlohmann::json details() const { return nlohmann::json::object(); }
 };

@@ -59,8 +59,10 @@ EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const 
     FramesRecorder frames(s, engine->world());
     frames.observe(engine->world(), s.run.dt_s);
     for (std::int64_t k = 1; k <= steps; ++k) {
+        const bool sampled = k % sample_every == 0 || k == steps;
+        engine->keep_disc_loads(sampled);  // the time series reads the discs' loads, nothing else does
         engine->step();
-        if (k % sample_every == 0 || k == steps) timeseries.sample(engine->world());
+        if (sampled) timeseries.sample(engine->world());
         snapshots.observe(engine->world(), s.run.dt_s);
         frames.observe(engine->world(), s.run.dt_s);
         progress.update(phase, engine->world().time_s, s.run.duration_s, k, engine->world());

@@ -5,6 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -82,12 +84,17 @@ void run_engine(benchmark::State& state, const std::string& scenario_path, const
     // unpinned, before any one-thread run, when the beds were prepared).
     std::optional<PinnedToOneCpu> pinned;
     if (threads == 1) pinned.emplace();
+    // As a run does (run_simulation.cpp): the discs' loads kept only on the steps the time series samples.
+    const auto sample_every = std::max<std::int64_t>(1, std::llround(b.scenario.run.output_every_s / b.scenario.run.dt_s));
     std::int64_t particle_steps = 0;
     for (auto _ : state) {
         state.PauseTiming();
         std::unique_ptr<Engine> engine = make_engine(engine_name, b.scenario, b.world);
         state.ResumeTiming();
-        for (int k = 0; k < steps; ++k) engine->step();
+        for (int k = 1; k <= steps; ++k) {
+            engine->keep_disc_loads(k % sample_every == 0);
+            engine->step();
+        }
         particle_steps += static_cast<std::int64_t>(engine->world().discs.size()) * steps;
     }
     omp_set_num_threads(1);

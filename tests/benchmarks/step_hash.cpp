@@ -3,7 +3,8 @@
 //   build/soilbin_step_hash SCENARIO STEPS THREADS [BED_FILE]
 //
 // Steps the reference engine STEPS times on THREADS threads from the
-// scenario's settled bed, and prints the wall time, the particle-steps per
+// scenario's settled bed (keeping the discs' loads only on the steps a run's
+// time series samples, as a run does), and prints the wall time, the particle-steps per
 // second and a hash of every disc's x and vy after the last step: two builds
 // that give the same hash stepped the same bits. With SOILBIN_DETAILS set in
 // the environment it also prints the engine's details (summary.json's
@@ -12,6 +13,8 @@
 // (a raw dump for this tool only, of the same scenario; delete it when the
 // scenario or the packing changes). docs/performance.md shows how to
 // alternate two builds.
+#include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -108,7 +111,12 @@ int main(int argc, char** argv) {
         omp_set_num_threads(threads);
         auto engine = make_engine("reference", scenario, std::move(world));
         const auto started = std::chrono::steady_clock::now();
-        for (int k = 0; k < steps; ++k) engine->step();
+        // As a run does (run_simulation.cpp): the discs' loads kept only on the steps the time series samples.
+        const auto sample_every = std::max<std::int64_t>(1, std::llround(scenario.run.output_every_s / scenario.run.dt_s));
+        for (int k = 1; k <= steps; ++k) {
+            engine->keep_disc_loads(k % sample_every == 0);
+            engine->step();
+        }
         const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         const Discs& d = engine->world().discs;
         std::printf("discs %zu steps %d threads %d wall %.3f s  %.2f M particle-steps/s  bonds broken %zu  hash %016llx\n",

@@ -310,11 +310,16 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
     }
 }
 
+double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const BlockLoads& loads) {
+    return keeps_disc_loads_ ? move_discs_keeping<true>(first, end, loads) : move_discs_keeping<false>(first, end, loads);
+}
+
 // The semi-implicit update of discs [first, end) (a block) from their complete
 // loads, several discs at a time; the update has no branch. Each lane does the
 // scalar operations in the scalar order, so the bits are the same. Returns the
 // largest squared move of these discs since the active pairs' refresh.
-double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const BlockLoads& loads) {
+template <bool KeepLoads>
+double ReferenceEngine::move_discs_keeping(std::size_t first, std::size_t end, const BlockLoads& loads) {
     const std::size_t n = end - first, o = first - loads.base;
     const double *fx = loads.fx_N + o, *fy = loads.fy_N + o, *torque = loads.torque_Nm + o;
     const double *xx = loads.xx + o, *xy = loads.xy + o, *yy = loads.yy + o;
@@ -337,7 +342,7 @@ double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const Blo
         const bonds::DampingMatrix damping{xx[b], xy[b], yy[b], xw[b], yw[b], ww[b]};
         const bonds::VelocityIncrement du =
             bonds::implicit_increment(m[b], inertia[b], damping, fx[b], fy[b], torque[b], dt);
-        fx_out[b] = fx[b], fy_out[b] = fy[b], torque_out[b] = torque[b];  // the step's loads, for observers
+        if constexpr (KeepLoads) fx_out[b] = fx[b], fy_out[b] = fy[b], torque_out[b] = torque[b];  // for observers
         const bool held = held_flag[b] != 0;  // keeps its velocity
         // The new velocities and places from registers: reading them back from their (masked) stores stalls.
         const double vx_b = held ? vx[b] : vx[b] + du.dvx_m_per_s;

@@ -40,6 +40,9 @@ public:
     World& world() override { return world_; }
     const World& world() const override { return world_; }
     nlohmann::json details() const override;
+    // Writing the loads out is a stream of its own through memory, skipped
+    // where not kept: 1.7% of a paper step, 17% of the 52k scaling bin's.
+    void keep_disc_loads(bool keep) override { keeps_disc_loads_ = keep; }
 
     // Settling controls (simulation/prepare_packing.cpp): viscous damping to
     // ground, tools held at their starting pose, and gravity.
@@ -78,6 +81,8 @@ private:
     void keep_pairs(const std::int32_t* pairs, std::size_t m, PairBlock& results, PairRing& ring, ThreadTally& tally);
     void add_rigid_loads(std::size_t k, LoadSum& sum);
     double move_discs(std::size_t first, std::size_t end, const BlockLoads& loads);
+    template <bool KeepLoads>
+    double move_discs_keeping(std::size_t first, std::size_t end, const BlockLoads& loads);
     void record_failures();
     void sum_tool_loads();
     void link_bonds_to_pairs();
@@ -92,6 +97,7 @@ private:
     double global_damping_per_s_;
     bool implicit_damping_;
     bool tools_frozen_ = false;
+    bool keeps_disc_loads_ = true;
     NeighbourList list_;
     // The largest squared move of any disc since the list's build, tallied by
     // the last step's sweep (discs move only in step()); negative before the

@@ -5,6 +5,8 @@
 // summed as it comes. And its result must not depend on the thread count.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <omp.h>
 
 #include "engines/common/disc_loads.hpp"
@@ -186,4 +188,30 @@ TEST_CASE("in a loose bed, where the kernel sweeps fewer pairs than it lists, it
         REQUIRE(engine.world().touching_pairs > 0);
         require_same_state(engine.world(), plain.world());
     }
+}
+
+// A run keeps the discs' loads only on the steps its time series samples
+// (Engine::keep_disc_loads): the steps between must move the discs as
+// before and leave the loads as the last kept step left them.
+TEST_CASE("a step that does not keep the discs' loads moves them bit for bit as one that does", "[reference]") {
+    omp_set_num_threads(2);
+    reference::ReferenceEngine keeping(small_bin(), bonded_bed()), sampling(small_bin(), bonded_bed());
+    for (int k = 1; k <= kSteps; ++k) {
+        const bool kept = k % 25 == 0;
+        sampling.keep_disc_loads(kept);
+        const Discs before = sampling.world().discs;
+        keeping.step();
+        sampling.step();
+        const Discs &a = keeping.world().discs, &b = sampling.world().discs;
+        INFO("step " << k);
+        const Discs& expected = kept ? a : before;
+        CHECK(b.fx_N == expected.fx_N);
+        CHECK(b.fy_N == expected.fy_N);
+        CHECK(b.torque_Nm == expected.torque_Nm);
+    }
+    omp_set_num_threads(1);
+    const Discs& last = keeping.world().discs;
+    CHECK(std::any_of(last.fx_N.begin(), last.fx_N.end(), [](double f) { return f != 0.0; }));
+    REQUIRE(keeping.world().bonds.broken_total() > 0);
+    require_same_state(sampling.world(), keeping.world());
 }
