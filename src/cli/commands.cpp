@@ -189,7 +189,7 @@ int command_info(const Arguments& a) {
                 s.contact.damping == DampingScheme::implicit_per_disc ? " (lifted by the implicit scheme)" : "");
     std::printf("governing bound   %.3g s (%s)\n", dt.governing_s, dt.governing_name);
     std::printf("steps             %lld for %.3f s (settling not included)\n",
-                static_cast<long long>(std::llround(s.run.duration_s / s.run.dt_s)), s.run.duration_s);
+                static_cast<long long>(run_steps(s)), s.run.duration_s);
     if (s.run.frames_every_s > 0.0)
         std::printf("frames            %zu, every %.4g s, for soilbin view\n",
                     frame_count(s.run.duration_s, s.run.frames_every_s), s.run.frames_every_s);

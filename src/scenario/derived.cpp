@@ -73,4 +73,12 @@ bonds::LawParams rigid_law(const Scenario& scenario, double friction_deg) {
     return p;
 }
 
+std::int64_t run_steps(const Scenario& scenario) {
+    return static_cast<std::int64_t>(std::llround(scenario.run.duration_s / scenario.run.dt_s));
+}
+
+std::int64_t steps_per_sample(const Scenario& scenario) {
+    return std::max<std::int64_t>(1, std::llround(scenario.run.output_every_s / scenario.run.dt_s));
+}
+
 }  // namespace soilbin

@@ -2,6 +2,8 @@
 // Quantities derived from a scenario's parameters: dashpot coefficients
 // (section 2.5) and the time-step bounds that decide whether a run is stable
 // (eq. 11 and the bounds that govern this integrator, docs/numerics.md).
+#include <cstdint>
+
 #include "bonds/contact_law.hpp"
 #include "scenario/scenario.hpp"
 
@@ -32,6 +34,11 @@ double lightest_mass_kg(const PackingSettings& packing);
 Dashpots dashpots(const Scenario& scenario);
 
 TimeStepBounds time_step_bounds(const Scenario& scenario);
+
+// A run's steps (run.duration_s over dt, rounded), and the steps from one
+// row of its time series to the next (run.output_every_s over dt, at least 1).
+std::int64_t run_steps(const Scenario& scenario);
+std::int64_t steps_per_sample(const Scenario& scenario);
 
 // The law's parameters between two discs (Table 2), and between a disc and a
 // rigid surface with its own friction angle and no cohesion.

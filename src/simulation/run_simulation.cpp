@@ -14,6 +14,7 @@
 #include "observers/snapshots.hpp"
 #include "observers/summary_json.hpp"
 #include "observers/timeseries_csv.hpp"
+#include "scenario/derived.hpp"
 #include "simulation/prepare_packing.hpp"
 
 namespace soilbin {
@@ -49,8 +50,7 @@ EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const 
 
     EngineRun run{nlohmann::json{}, TimeseriesRecorder(engine->world()), nullptr};
     TimeseriesRecorder& timeseries = run.timeseries;
-    const auto steps = static_cast<std::int64_t>(std::llround(s.run.duration_s / s.run.dt_s));
-    const auto sample_every = std::max<std::int64_t>(1, std::llround(s.run.output_every_s / s.run.dt_s));
+    const std::int64_t steps = run_steps(s), sample_every = steps_per_sample(s);
     const std::string phase = "run " + std::string(engine->name());
     const auto run_start = std::chrono::steady_clock::now();
     SnapshotRecorder snapshots(s.run.snapshots_s);

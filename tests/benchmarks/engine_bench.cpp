@@ -16,6 +16,7 @@
 
 #include "engines/engine.hpp"
 #include "observers/progress.hpp"
+#include "scenario/derived.hpp"
 #include "scenario/load_scenario.hpp"
 #include "simulation/prepare_packing.hpp"
 
@@ -85,7 +86,7 @@ void run_engine(benchmark::State& state, const std::string& scenario_path, const
     std::optional<PinnedToOneCpu> pinned;
     if (threads == 1) pinned.emplace();
     // As a run does (run_simulation.cpp): the discs' loads kept only on the steps the time series samples.
-    const auto sample_every = std::max<std::int64_t>(1, std::llround(b.scenario.run.output_every_s / b.scenario.run.dt_s));
+    const std::int64_t sample_every = steps_per_sample(b.scenario);
     std::int64_t particle_steps = 0;
     for (auto _ : state) {
         state.PauseTiming();

@@ -27,6 +27,7 @@
 
 #include "engines/engine.hpp"
 #include "observers/progress.hpp"
+#include "scenario/derived.hpp"
 #include "scenario/load_scenario.hpp"
 #include "simulation/prepare_packing.hpp"
 
@@ -112,7 +113,7 @@ int main(int argc, char** argv) {
         auto engine = make_engine("reference", scenario, std::move(world));
         const auto started = std::chrono::steady_clock::now();
         // As a run does (run_simulation.cpp): the discs' loads kept only on the steps the time series samples.
-        const auto sample_every = std::max<std::int64_t>(1, std::llround(scenario.run.output_every_s / scenario.run.dt_s));
+        const std::int64_t sample_every = steps_per_sample(scenario);
         for (int k = 1; k <= steps; ++k) {
             engine->keep_disc_loads(k % sample_every == 0);
             engine->step();
