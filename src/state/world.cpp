@@ -39,28 +39,11 @@ void permute(std::vector<T>& values, const std::vector<std::size_t>& order) {
 }  // namespace
 
 void Discs::keep_only(const std::vector<bool>& keep) {
-    compact(x_m, keep);
-    compact(y_m, keep);
-    compact(vx_m_per_s, keep);
-    compact(vy_m_per_s, keep);
-    compact(w_rad_per_s, keep);
-    compact(angle_rad, keep);
-    compact(r_m, keep);
-    compact(m_kg, keep);
-    compact(inertia_kgm2, keep);
-    compact(type, keep);
-    compact(prescribed, keep);
-    compact(fx_N, keep);
-    compact(fy_N, keep);
-    compact(torque_Nm, keep);
+    for_each_array([&](auto& values) { compact(values, keep); });
 }
 
 void Discs::reorder(const std::vector<std::size_t>& order) {
-    for (auto* v : {&x_m, &y_m, &vx_m_per_s, &vy_m_per_s, &w_rad_per_s, &angle_rad, &r_m, &m_kg, &inertia_kgm2, &fx_N,
-                    &fy_N, &torque_Nm})
-        permute(*v, order);
-    permute(type, order);
-    permute(prescribed, order);
+    for_each_array([&](auto& values) { permute(values, order); });
 }
 
 double kinetic_energy_J(const Discs& d) {

@@ -21,8 +21,19 @@ struct Discs {
     std::vector<std::uint8_t> type;                // index into packing.diameters_m
     // Prescribed discs keep their velocity whatever the forces (micro tests).
     std::vector<std::uint8_t> prescribed;
-    // Net force and torque of the last step (contacts, bonds, gravity, damping).
+    // Net force and torque (contacts, bonds, gravity, damping) of the last
+    // step that kept them (every step unless Engine::keep_disc_loads says not).
     std::vector<double> fx_N, fy_N, torque_Nm;
+
+    // Calls each(v) for every per-disc array v above, in the order they are declared.
+    template <class Each>
+    void for_each_array(Each each) {
+        for (auto* v : {&x_m, &y_m, &vx_m_per_s, &vy_m_per_s, &w_rad_per_s, &angle_rad, &r_m, &m_kg, &inertia_kgm2})
+            each(*v);
+        each(type);
+        each(prescribed);
+        for (auto* v : {&fx_N, &fy_N, &torque_Nm}) each(*v);
+    }
 
     std::size_t size() const { return x_m.size(); }
     void add(Vec2 position_m, double radius_m, double mass_kg, std::uint8_t type_index);

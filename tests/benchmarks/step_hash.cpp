@@ -10,9 +10,9 @@
 // the environment it also prints the engine's details (summary.json's
 // engine_details) on stderr. Settling the paper bed takes
 // seconds, so BED_FILE keeps it: written on the first run, read on the next
-// (a raw dump for this tool only, of the same scenario; delete it when the
-// scenario or the packing changes). docs/performance.md shows how to
-// alternate two builds.
+// (a raw dump for this tool only, of the same scenario, the arrays in
+// Discs::for_each_array's order; delete it when the scenario, the packing or
+// that order changes). docs/performance.md shows how to alternate two builds.
 #include <algorithm>
 #include <cmath>
 #include <chrono>
@@ -54,11 +54,7 @@ void get(std::ifstream& in, std::vector<T>& v) {
 template <class Stream, class Each>
 void each_array(Discs& d, std::vector<std::int32_t>& bond_i, std::vector<std::int32_t>& bond_j, Stream& s,
                 Each each) {
-    for (auto* v : {&d.x_m, &d.y_m, &d.vx_m_per_s, &d.vy_m_per_s, &d.w_rad_per_s, &d.angle_rad, &d.r_m, &d.m_kg,
-                    &d.inertia_kgm2, &d.fx_N, &d.fy_N, &d.torque_Nm})
-        each(s, *v);
-    each(s, d.type);
-    each(s, d.prescribed);
+    d.for_each_array([&](auto& v) { each(s, v); });
     each(s, bond_i);
     each(s, bond_j);
 }
