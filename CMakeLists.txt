@@ -47,6 +47,8 @@ add_library(soilbin_core STATIC
   src/geometry/convex_polygon.cpp
   src/geometry/arc_pieces.cpp
   src/motion/motion.cpp
+  src/packing/element_types.cpp
+  src/packing/grown_packing.cpp
   src/packing/lattice_packing.cpp
   src/packing/file_packing.cpp
   src/packing/rows_packing.cpp
@@ -64,6 +66,7 @@ add_library(soilbin_core STATIC
   src/engines/make_engine.cpp
   src/engines/box2d/box2d_engine.cpp
   src/engines/common/disc_loads.cpp
+  src/simulation/grow_bed.cpp
   src/simulation/prepare_packing.cpp
   src/simulation/run_simulation.cpp
   src/observers/atomic_file.cpp
@@ -163,6 +166,7 @@ if(SOILBIN_TESTS)
     tests/geometry/convex_polygon_test.cpp
     tests/motion/motion_test.cpp
     tests/packing/packing_test.cpp
+  tests/packing/grown_packing_test.cpp
     tests/packing/strip_order_test.cpp
     tests/engines/reference/neighbour_list_test.cpp
     tests/engines/micro_cases_test.cpp

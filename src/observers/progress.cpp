@@ -29,4 +29,6 @@ void Progress::message(const std::string& text) const {
     if (enabled_) std::fprintf(stderr, "%s\n", text.c_str());
 }
 
+void Progress::warning(const std::string& text) const { std::fprintf(stderr, "warning: %s\n", text.c_str()); }
+
 }  // namespace soilbin

@@ -15,6 +15,8 @@ public:
     // Call every step; prints at most once per interval.
     void update(const std::string& phase, double t_s, double t_end_s, std::int64_t steps, const World& world);
     void message(const std::string& text) const;
+    // Printed whether or not progress is enabled: something the user must know.
+    void warning(const std::string& text) const;
 
 private:
     bool enabled_;

@@ -5,7 +5,7 @@
 
 #include "geometry/rigid_surfaces.hpp"
 #include "packing/packing.hpp"
-#include "packing/split_mix.hpp"
+#include "packing/element_types.hpp"
 
 namespace soilbin {
 
@@ -27,21 +27,6 @@ std::vector<Vec2> lattice_sites(const Scenario& s) {
         for (double x = x0; x + 0.5 * d_max <= half_width + 1e-12; x += spacing) sites.push_back({x, y});
     }
     return sites;
-}
-
-// Element types in exact proportions (rounded), in a seeded random order.
-std::vector<std::uint8_t> shuffled_types(const PackingSettings& p, std::size_t count, std::uint64_t seed) {
-    std::vector<std::uint8_t> types;
-    types.reserve(count);
-    double cumulative = 0.0;
-    for (std::size_t t = 0; t < p.fractions.size(); ++t) {
-        cumulative += p.fractions[t];
-        const auto until = t + 1 == p.fractions.size() ? count : static_cast<std::size_t>(std::llround(cumulative * count));
-        while (types.size() < std::min(until, count)) types.push_back(static_cast<std::uint8_t>(t));
-    }
-    SplitMix64 rng(seed);
-    for (std::size_t k = types.size(); k > 1; --k) std::swap(types[k - 1], types[rng.below(k)]);
-    return types;
 }
 
 }  // namespace
@@ -70,6 +55,7 @@ std::size_t remove_discs_in_tools(Discs& discs, const std::vector<Tool>& tools) 
 
 Discs initial_packing(const Scenario& s) {
     switch (s.packing.kind) {
+        case PackingKind::grown: return grown_start(s);
         case PackingKind::lattice: return lattice_packing(s);
         case PackingKind::rows: return rows_packing(s);
         case PackingKind::file: return file_packing(s);

@@ -13,6 +13,16 @@ namespace soilbin {
 // (simulation/prepare_packing.cpp).
 Discs lattice_packing(const Scenario& scenario);
 
+// The random loose start of a grown bed: grown_disc_count discs (enough to
+// cover packing.solid_fraction of the bin's width times packing.fill_height_m
+// at full size), types in the exact proportions of packing.fractions, placed
+// one by one at uniform random positions where they overlap no other disc,
+// with radii packing.grow_start_ratio of their full ones. The radii are then
+// grown to full size (simulation/grow_bed.hpp): the discs jam where chance
+// put them, in no lattice. Throws if a disc finds no room.
+Discs grown_start(const Scenario& scenario);
+std::size_t grown_disc_count(const Scenario& scenario);
+
 // Rows of touching discs, one largest diameter apart, each starting at a
 // random offset, types drawn independently with packing.fractions and
 // run.seed. Dropped under gravity they fall into each other's pockets and form

@@ -271,9 +271,35 @@ fs::path resolve_beside(const fs::path& scenario_file, const fs::path& relative)
     return p.lexically_normal();
 }
 
-// The keys shared by the generated packings (lattice and rows); only the
-// lattice has a spacing.
-void read_lattice_packing(TomlReader& r, PackingSettings& p, double bin_depth_m) {
+// A grown bed's keys. The random start must leave room for every disc: one
+// by one at random, discs stop finding room near a covered share of 0.547
+// (random sequential adsorption's jamming limit in 2D), and the placement
+// slows long before; 0.5 keeps it quick. At full size the discs cannot
+// cover more than the densest packing of equal discs, pi / sqrt(12) = 0.907.
+void read_growth(TomlReader& r, PackingSettings& p) {
+    constexpr double kDensest = 0.9069, kStartLimit = 0.5;
+    p.solid_fraction = optional_or(r, "packing.solid_fraction",
+                                   "share of the fill's area the discs cover at full size, in (0, 0.907)", kOpenUnit,
+                                   p.solid_fraction);
+    if (p.solid_fraction >= kDensest)
+        r.error_at("packing.solid_fraction", "packing.solid_fraction = " + number_text(p.solid_fraction) +
+                                                 " must be below 0.907, the densest packing of discs");
+    p.grow_start_ratio = optional_or(r, "packing.grow_start_ratio",
+                                     "the start's radii as a share of the full radii, in (0, 1)", kOpenUnit,
+                                     p.grow_start_ratio);
+    const double start_cover = p.solid_fraction * p.grow_start_ratio * p.grow_start_ratio;
+    if (start_cover > kStartLimit)
+        r.error_at("packing.grow_start_ratio",
+                   "packing.grow_start_ratio = " + number_text(p.grow_start_ratio) + " with packing.solid_fraction = " +
+                       number_text(p.solid_fraction) + " covers " + number_text(start_cover) +
+                       " of the fill at the random start; it must be at most 0.5 (solid_fraction x ratio^2), "
+                       "or the discs find no room");
+    p.grow_s = optional_or(r, "packing.grow_s", "s, simulated time the radii take to grow, > 0", kPositive, p.grow_s);
+}
+
+// The keys shared by the generated packings (grown, lattice and rows); only
+// the lattice has a spacing, only a grown bed the growth's keys.
+void read_generated_packing(TomlReader& r, PackingSettings& p, double bin_depth_m) {
     auto fractions = r.number_array("packing.fractions", "number fraction of each element type, summing to 1");
     if (fractions) {
         p.fractions = *fractions;
@@ -296,7 +322,9 @@ void read_lattice_packing(TomlReader& r, PackingSettings& p, double bin_depth_m)
     p.fill_height_m =
         optional_or(r, "packing.fill_height_m", "m, height filled before settling, > 0", kPositive, 1.25 * bin_depth_m);
     p.settle_s = optional_or(r, "packing.settle_s", "s, longest settling time, >= 0", kNonNegative, 0.6);
+    if (p.kind == PackingKind::grown) read_growth(r, p);
     ignore_keys(r, "packing", {"file"});
+    if (p.kind != PackingKind::grown) ignore_keys(r, "packing", {"solid_fraction", "grow_start_ratio", "grow_s"});
 }
 
 void read_file_packing(TomlReader& r, PackingSettings& p, const fs::path& scenario_file) {
@@ -308,27 +336,29 @@ void read_file_packing(TomlReader& r, PackingSettings& p, const fs::path& scenar
                        "packing.file = \"" + *file + "\": no such file (looked for " + p.file.string() + ")");
     }
     p.settle_s = optional_or(r, "packing.settle_s", "s, longest settling time, >= 0", kNonNegative, 0.0);
-    ignore_keys(r, "packing", {"fractions", "spacing_m", "fill_height_m"});
+    ignore_keys(r, "packing", {"fractions", "spacing_m", "fill_height_m", "solid_fraction", "grow_start_ratio", "grow_s"});
 }
 
 PackingSettings read_packing(TomlReader& r, double bin_depth_m, const fs::path& scenario_file) {
     PackingSettings p;
     r.table("packing", "the element types and how they are placed", P::required);
-    const auto kind = read_kind(r, "packing.kind", "how discs are placed", {"lattice", "rows", "file"}, std::string("lattice"));
+    const auto kind =
+        read_kind(r, "packing.kind", "how discs are placed", {"grown", "lattice", "rows", "file"}, std::string("lattice"));
     p.diameters_m = required_array(r, "packing.diameters_m", "m, one per element type, each > 0", kPositive);
     p.masses_kg = required_array(r, "packing.masses_kg", "kg, one per element type, each > 0", kPositive);
     if (r.has("packing.masses_kg") && !p.masses_kg.empty() && p.masses_kg.size() != p.diameters_m.size())
         r.error_at("packing.masses_kg", "packing.masses_kg has " + std::to_string(p.masses_kg.size()) +
                                             " entries but packing.diameters_m has " +
                                             std::to_string(p.diameters_m.size()));
-    if (kind == "lattice" || kind == "rows") {
-        p.kind = kind == "lattice" ? PackingKind::lattice : PackingKind::rows;
-        read_lattice_packing(r, p, bin_depth_m);
+    if (kind == "grown" || kind == "lattice" || kind == "rows") {
+        p.kind = kind == "grown" ? PackingKind::grown : kind == "lattice" ? PackingKind::lattice : PackingKind::rows;
+        read_generated_packing(r, p, bin_depth_m);
     } else if (kind == "file") {
         p.kind = PackingKind::file;
         read_file_packing(r, p, scenario_file);
     } else {
-        ignore_keys(r, "packing", {"fractions", "spacing_m", "fill_height_m", "file", "settle_s"});
+        ignore_keys(r, "packing", {"fractions", "spacing_m", "fill_height_m", "file", "settle_s", "solid_fraction",
+                                   "grow_start_ratio", "grow_s"});
     }
     p.settle_ke_per_disc_J =
         optional_or(r, "packing.settle_ke_per_disc_J", "J, settling ends below this mean kinetic energy per disc, > 0",

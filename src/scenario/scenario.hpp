@@ -35,7 +35,7 @@ struct BinSettings {
     double wall_friction_deg = 0.0;   // disc-wall friction; walls carry no cohesion
 };
 
-enum class PackingKind { lattice, rows, file };
+enum class PackingKind { grown, lattice, rows, file };
 
 struct PackingSettings {
     PackingKind kind = PackingKind::lattice;
@@ -44,7 +44,10 @@ struct PackingSettings {
     std::vector<double> fractions;     // lattice, rows: number fraction of each type, sums to 1
     std::filesystem::path file;        // file: CSV of x_m, y_m, r_m (absolute after loading)
     double spacing_m = 0.0;            // lattice: centre spacing in a row (0: the largest diameter)
-    double fill_height_m = 0.0;        // lattice, rows: height filled above the floor before settling
+    double fill_height_m = 0.0;        // grown, lattice, rows: height filled above the floor before settling
+    double solid_fraction = 0.84;      // grown: area share the discs would cover in the fill at full size
+    double grow_start_ratio = 0.7;     // grown: radii at the random start, as a share of the full radii
+    double grow_s = 0.1;               // grown: simulated time over which the radii grow to full size
     double settle_s = 0.0;             // longest settling time (0: no settling)
     double settle_ke_per_disc_J = 1e-8;    // settling ends once the mean kinetic energy falls below
     double settle_damping_per_s = 10.0;    // viscous damping during settling only

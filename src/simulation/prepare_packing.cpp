@@ -6,6 +6,8 @@
 #include "engines/reference/reference_engine.hpp"
 #include "packing/packing.hpp"
 #include "packing/strip_order.hpp"
+#include "scenario/toml_reader.hpp"
+#include "simulation/grow_bed.hpp"
 
 namespace soilbin {
 
@@ -34,8 +36,9 @@ void relax_overlaps(ReferenceEngine& engine, const Scenario& s, PackingReport& r
 
 // Steps with damping to ground until the mean kinetic energy falls below the
 // threshold (checked after a quarter of the allowed time, so that a bed at
-// rest before it starts falling is not mistaken for a settled one).
-void settle(ReferenceEngine& engine, const Scenario& s, double max_time_s, PackingReport& report,
+// rest before it starts falling is not mistaken for a settled one). Returns
+// whether it did; report.settled_ke_per_disc_J is the energy it ended at.
+bool settle(ReferenceEngine& engine, const Scenario& s, double max_time_s, PackingReport& report,
             Progress& progress) {
     const PackingSettings& p = s.packing;
     engine.set_global_damping_per_s(p.settle_damping_per_s);
@@ -47,9 +50,13 @@ void settle(ReferenceEngine& engine, const Scenario& s, double max_time_s, Packi
         ++report.settle_steps;
         report.settle_time_s += s.run.dt_s;
         progress.update("settle", (k + 1) * s.run.dt_s, max_time_s, report.settle_steps, engine.world());
-        if (k >= min_steps && k % 100 == 0 && kinetic_energy_J(engine.world().discs) / n < p.settle_ke_per_disc_J)
-            break;
+        if (k >= min_steps && k % 100 == 0 && kinetic_energy_J(engine.world().discs) / n < p.settle_ke_per_disc_J) {
+            report.settled_ke_per_disc_J = kinetic_energy_J(engine.world().discs) / n;
+            return true;
+        }
     }
+    report.settled_ke_per_disc_J = kinetic_energy_J(engine.world().discs) / n;
+    return false;
 }
 
 // Keeps the discs that lie wholly below y = 0, the initial soil surface.
@@ -79,6 +86,8 @@ PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
     PackingReport& report = prepared.report;
     World world;
     world.discs = initial_packing(s);
+    report.initial_discs = world.discs.size();
+    if (s.packing.kind == PackingKind::grown) world = grow_bed(s, std::move(world), report.grow_steps, progress);
     const bool generated = s.packing.kind != PackingKind::file;
     // A generated bed is numbered strip by strip (packing/strip_order.hpp),
     // and again once it has settled; a file's discs keep the file's order.
@@ -87,13 +96,14 @@ PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
     // there before the shanks: deposited around them, the soil in a pocket
     // beside a shank could not level with the rest.
     if (!generated) world.tools = tools_at_start(s);
-    report.initial_discs = world.discs.size();
 
     auto engine = std::make_unique<ReferenceEngine>(s, std::move(world));
     engine->set_tools_frozen(true);
     report.initial_max_overlap_m = engine->max_overlap_m();
     if (generated) {
-        relax_overlaps(*engine, s, report, progress);
+        // A grown bed is relaxed as it grows; a lattice's overlaps (two large
+        // discs side by side) are pushed apart here.
+        if (s.packing.kind != PackingKind::grown) relax_overlaps(*engine, s, report, progress);
         // Deposit with the settling friction (dense), then cut the tools in
         // and settle to rest with the scenario's own friction, which also
         // stops the bed sloshing.
@@ -106,10 +116,16 @@ PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
         order_in_strips(world.discs, strip_width_m(world.discs));
         engine = std::make_unique<ReferenceEngine>(s, std::move(world));
         engine->set_tools_frozen(true);
-        settle(*engine, s, 0.5 * s.packing.settle_s, report, progress);
+        report.settled = settle(*engine, s, 0.5 * s.packing.settle_s, report, progress);
     } else if (s.packing.settle_s > 0.0) {
-        settle(*engine, s, s.packing.settle_s, report, progress);
+        report.settled = settle(*engine, s, s.packing.settle_s, report, progress);
+    } else {
+        report.settled = true;  // nothing asked to settle: the file's bed is taken as it is
     }
+    if (!report.settled)
+        progress.warning("settling reached its time limit before the bed came to rest: " +
+                         number_text(report.settled_ke_per_disc_J) + " J per disc against packing.settle_ke_per_disc_J = " +
+                         number_text(s.packing.settle_ke_per_disc_J) + " J (raise packing.settle_s)");
     const Discs& settled = engine->world().discs;
     report.ke_per_disc_at_bonding_J =
         kinetic_energy_J(settled) / static_cast<double>(std::max<std::size_t>(1, settled.size()));

@@ -1,6 +1,6 @@
 #pragma once
 // From a scenario to the bonded bed a run starts from (sections 2.2-2.3):
-// initial packing, overlaps relaxed, deposited under gravity with bonds off
+// initial packing (a grown bed's radii grown to full size), overlaps relaxed, deposited under gravity with bonds off
 // and without the tools, trimmed to the surface y = 0, the tools cut in,
 // settled again, then the special cycle joins every touching pair. Done by the reference kernel for every engine, so that
 // both engines start from the same packing and the same bonds.
@@ -18,6 +18,11 @@ struct PackingReport {
     std::int64_t relax_steps = 0;      // steps spent pushing lattice overlaps apart
     double settle_time_s = 0;          // simulated settling time, not part of run.duration_s
     std::int64_t settle_steps = 0;
+    std::int64_t grow_steps = 0;       // a grown bed: steps spent growing the radii
+    // Whether the last settling met packing.settle_ke_per_disc_J before its
+    // time limit, and the mean kinetic energy per disc it ended at, J.
+    bool settled = false;
+    double settled_ke_per_disc_J = 0;
     double ke_per_disc_at_bonding_J = 0;
     double surface_top_m = 0;          // highest disc top after trimming
     std::size_t bonds_installed = 0;

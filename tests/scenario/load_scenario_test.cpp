@@ -154,7 +154,8 @@ void check_table2_soil(const Scenario& s) {
     CHECK(s.run.output_every_s == Approx(0.001));
     CHECK(s.run.global_damping_per_s == 0.0);
     CHECK(s.bin.wall_friction_deg == Approx(50.9));
-    CHECK(s.packing.kind == PackingKind::lattice);
+    CHECK(s.packing.kind == PackingKind::grown);  // a disordered bed: docs/paper-reconstruction.md
+    CHECK(s.packing.settle_friction_deg == Approx(50.9));
     CHECK(s.packing.diameters_m == std::vector<double>{0.008, 0.007});
     CHECK(s.packing.masses_kg == std::vector<double>{0.0302, 0.0230});
     CHECK(s.packing.fractions == std::vector<double>{0.05, 0.95});  // reconstruction: docs/paper-reconstruction.md
@@ -228,9 +229,11 @@ TEST_CASE("two-curved-shanks gives Table 2 and section 2.2", "[scenario]") {
     CHECK(s.run.duration_s == Approx(1.3));
     CHECK(s.bin.width_m == Approx(1.60));
     CHECK(s.bin.depth_m == Approx(0.40));
-    CHECK(s.packing.settle_s == Approx(0.4));
-    CHECK(s.packing.fill_height_m == Approx(0.5));  // default: 1.25 * depth
-    CHECK(s.packing.spacing_m == 0.0);              // default: the largest diameter
+    CHECK(s.packing.settle_s == Approx(0.6));
+    CHECK(s.packing.fill_height_m == Approx(0.43));
+    CHECK(s.packing.solid_fraction == Approx(0.80));
+    CHECK(s.packing.grow_start_ratio == Approx(0.7));
+    CHECK(s.packing.grow_s == Approx(0.1));
     check_table2_soil(s);
     REQUIRE(s.tools.size() == 2);
     check_left_shank(s.tools[0]);
@@ -424,6 +427,30 @@ TEST_CASE("a value out of range names the key, its line and the rule", "[scenari
     SECTION("packing.masses_kg each > 0") {
         const std::string text = with(kBase, "masses_kg = [0.0302, 0.0230]", "masses_kg = [0.0302, 0]");
         message_with(errors_of(text), {at_line(text, "masses_kg"), "packing.masses_kg[1] = 0 must be > 0"});
+    }
+}
+
+TEST_CASE("a grown bed that cannot be made is refused, naming the key", "[scenario][errors][packing]") {
+    const std::string grown = with(kBase, "fractions = [0.1, 0.9]", "fractions = [0.1, 0.9]\nkind = \"grown\"");
+    CHECK(load_scenario_from_string(grown, kInline, {}).packing.kind == PackingKind::grown);
+    SECTION("no packing of discs covers 95% of the plane") {
+        const std::string text = with(grown, "kind = \"grown\"", "kind = \"grown\"\nsolid_fraction = 0.95");
+        message_with(errors_of(text), {at_line(text, "solid_fraction"), "packing.solid_fraction = 0.95",
+                                       "below 0.907, the densest packing of discs"});
+    }
+    SECTION("a random start covering more than half the fill finds no room") {
+        // 0.84 x 0.8^2 = 0.538 of the fill at the start.
+        const std::string text = with(grown, "kind = \"grown\"", "kind = \"grown\"\ngrow_start_ratio = 0.8");
+        message_with(errors_of(text), {at_line(text, "grow_start_ratio"), "packing.grow_start_ratio = 0.8",
+                                       "covers 0.5376", "at most 0.5"});
+    }
+    SECTION("the growth keys belong to a grown bed; another kind ignores them") {
+        const std::string text = with(kBase, "fractions = [0.1, 0.9]", "fractions = [0.1, 0.9]\nsolid_fraction = 0.95");
+        CHECK_NOTHROW(load_scenario_from_string(text, kInline, {}));
+    }
+    SECTION("an unknown kind names the choices") {
+        const std::string text = with(kBase, "fractions = [0.1, 0.9]", "fractions = [0.1, 0.9]\nkind = \"crystal\"");
+        message_with(errors_of(text), {at_line(text, "kind = \"crystal\""), "packing.kind", "grown", "lattice"});
     }
 }
 

@@ -1,0 +1,75 @@
+#include "simulation/grow_bed.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engines/reference/reference_engine.hpp"
+
+namespace soilbin {
+
+namespace {
+
+// A stage grows every radius by this share of its full value: the overlaps a
+// stage adds (twice that of the radius, ~50 um for a 7 mm disc) are pushed
+// apart within the stage's steps, and no disc is shot out.
+constexpr double kStageGrowth = 0.01;
+
+// The dashpot to ground while growing, per step: a free disc loses its speed
+// within about a hundred steps (a stage's length in the paper bed), so that
+// discs pushed apart do not fly, while a jammed column can still lift as a
+// whole (heavier damping holds each disc back and builds overlaps instead).
+constexpr double kGrowthDamping_steps = 0.01;
+
+void set_radii(Discs& d, const PackingSettings& p, double ratio) {
+    for (std::size_t k = 0; k < d.size(); ++k) {
+        const double r_full = 0.5 * p.diameters_m[d.type[k]];
+        d.r_m[k] = ratio * r_full;
+        d.inertia_kgm2[k] = 0.5 * d.m_kg[k] * r_full * r_full;
+        d.vx_m_per_s[k] = d.vy_m_per_s[k] = d.w_rad_per_s[k] = 0.0;
+    }
+}
+
+}  // namespace
+
+World grow_bed(const Scenario& s, World world, std::int64_t& steps, Progress& progress) {
+    const PackingSettings& p = s.packing;
+    const double start = p.grow_start_ratio;
+    const int stages = std::max(1, static_cast<int>(std::ceil((1.0 - start) / kStageGrowth)));
+    const auto total_steps = static_cast<std::int64_t>(std::ceil(p.grow_s / s.run.dt_s));
+    const std::int64_t steps_per_stage = std::max<std::int64_t>(1, total_steps / stages);
+    for (int stage = 1; stage <= stages; ++stage) {
+        set_radii(world.discs, p, start + (1.0 - start) * stage / stages);
+        reference::ReferenceEngine engine(s, std::move(world));
+        engine.set_gravity_m_per_s2(0.0);
+        engine.set_global_damping_per_s(kGrowthDamping_steps / s.run.dt_s);
+        engine.set_uniform_friction_deg(p.settle_friction_deg);
+        engine.set_tools_frozen(true);
+        for (std::int64_t k = 0; k < steps_per_stage; ++k) {
+            engine.step();
+            ++steps;
+            progress.update("grow", steps * s.run.dt_s, stages * steps_per_stage * s.run.dt_s, steps, engine.world());
+        }
+        world = engine.take_world();
+    }
+    // At full size, the last stage's overlaps are let out before gravity acts
+    // (so that no disc is shot out by a spring loaded at rest): until none is
+    // over 10 um, or for as long again as the growth took.
+    reference::ReferenceEngine engine(s, std::move(world));
+    engine.set_gravity_m_per_s2(0.0);
+    engine.set_global_damping_per_s(kGrowthDamping_steps / s.run.dt_s);
+    engine.set_uniform_friction_deg(p.settle_friction_deg);
+    engine.set_tools_frozen(true);
+    constexpr double kRelaxedOverlap_m = 1e-5;
+    constexpr int kCheckEvery = 20;
+    for (std::int64_t k = 0; k < stages * steps_per_stage; ++k) {
+        if (k % kCheckEvery == 0 && engine.max_overlap_m() <= kRelaxedOverlap_m) break;
+        engine.step();
+        ++steps;
+        progress.update("grow", steps * s.run.dt_s, 2 * stages * steps_per_stage * s.run.dt_s, steps, engine.world());
+    }
+    world = engine.take_world();
+    set_radii(world.discs, p, 1.0);
+    return world;
+}
+
+}  // namespace soilbin
