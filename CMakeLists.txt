@@ -97,6 +97,7 @@ add_library(soilbin_core STATIC
   src/metrics/failure_metrics.cpp
   src/metrics/recompute_metrics.cpp
   src/metrics/metrics_table.cpp
+  src/metrics/fabric.cpp
   src/viewer/view_page.cpp
   src/cli/commands.cpp
 )
@@ -193,6 +194,7 @@ if(SOILBIN_TESTS)
     tests/metrics/tool_power_test.cpp
     tests/metrics/metrics_input_test.cpp
     tests/metrics/metrics_table_test.cpp
+    tests/metrics/fabric_test.cpp
     tests/teaching/bond_demos_test.cpp
     tests/teaching/beam_demo_test.cpp
     tests/teaching/soil_demos_test.cpp
