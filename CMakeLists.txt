@@ -98,6 +98,7 @@ add_library(soilbin_core STATIC
   src/metrics/recompute_metrics.cpp
   src/metrics/metrics_table.cpp
   src/metrics/fabric.cpp
+  src/metrics/bed_fabric.cpp
   src/viewer/view_page.cpp
   src/cli/commands.cpp
 )

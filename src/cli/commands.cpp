@@ -120,8 +120,9 @@ int command_render(const Arguments& a) {
 }
 
 int command_metrics(const Arguments& a) {
-    const nlohmann::json metrics = metrics::recompute_metrics(a.results_dir);
-    std::fputs(metrics::metrics_table(metrics).c_str(), stdout);
+    const metrics::RecomputedMetrics recomputed = metrics::recompute_metrics(a.results_dir);
+    std::fputs(metrics::metrics_table(recomputed.metrics).c_str(), stdout);
+    std::fputs(metrics::fabric_table(recomputed.fabric).c_str(), stdout);
     std::printf("metrics: %s\n", (std::filesystem::path(a.results_dir) / "summary.json").string().c_str());
     return 0;
 }

@@ -47,4 +47,28 @@ std::string metrics_table(const nlohmann::json& m) {
     return out;
 }
 
+std::string fabric_table(const nlohmann::json& f) {
+    auto number = [](const nlohmann::json& entry, const char* key, const char* format) -> std::string {
+        if (!entry.contains(key) || !entry[key].is_number()) return "-";
+        char text[48];
+        std::snprintf(text, sizeof text, format, entry[key].get<double>());
+        return text;
+    };
+    std::string out;
+    char line[512];
+    std::snprintf(line, sizeof line, "%-16s %8s %20s %14s %11s %14s %22s\n", "fabric", "bonds", "coordination_number",
+                  "mean_abs_psi6", "anisotropy", "direction_deg", "fraction_near_lattice");
+    out += line;
+    for (const char* when : {"initial", "final"}) {
+        if (!f.contains(when)) continue;
+        const nlohmann::json& e = f[when];
+        std::snprintf(line, sizeof line, "%-16s %8s %20s %14s %11s %14s %22s\n", when, number(e, "bonds", "%.0f").c_str(),
+                      number(e, "coordination_number", "%.3f").c_str(), number(e, "mean_abs_psi6", "%.3f").c_str(),
+                      number(e, "anisotropy", "%.3f").c_str(), number(e, "principal_direction_deg", "%.1f").c_str(),
+                      number(e, "fraction_near_lattice", "%.3f").c_str());
+        out += line;
+    }
+    return out;
+}
+
 }  // namespace soilbin::metrics

@@ -9,4 +9,7 @@ namespace soilbin::metrics {
 
 std::string metrics_table(const nlohmann::json& metrics);
 
+// summary.json's `fabric` object: one row each for `initial` and `final`.
+std::string fabric_table(const nlohmann::json& fabric);
+
 }  // namespace soilbin::metrics

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "metrics/bed_fabric.hpp"
 #include "metrics/failure_metrics.hpp"
 #include "metrics/metrics_input.hpp"
 #include "observers/atomic_file.hpp"
@@ -24,7 +25,7 @@ void require_inputs(const fs::path& dir) {
 }
 }  // namespace
 
-nlohmann::json recompute_metrics(const fs::path& dir) {
+RecomputedMetrics recompute_metrics(const fs::path& dir) {
     require_inputs(dir);
     const fs::path summary_file = dir / "summary.json";
     nlohmann::json summary;
@@ -33,11 +34,12 @@ nlohmann::json recompute_metrics(const fs::path& dir) {
         summary = nlohmann::json::parse(in, nullptr, false);
     }
     if (!summary.is_object()) throw std::runtime_error(summary_file.string() + ": not a JSON object");
-    nlohmann::json metrics = failure_metrics(metrics_input(dir));
-    summary["metrics"] = metrics;
+    RecomputedMetrics recomputed{failure_metrics(metrics_input(dir)), fabric_summary(dir)};
+    summary["metrics"] = recomputed.metrics;
+    summary["fabric"] = recomputed.fabric;
     // As the run writes it (run_simulation): keys sorted, two-space indent.
     write_file_atomically(summary_file, summary.dump(2) + "\n");
-    return metrics;
+    return recomputed;
 }
 
 }  // namespace soilbin::metrics

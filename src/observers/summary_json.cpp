@@ -1,11 +1,13 @@
 #include "observers/summary_json.hpp"
 
+#include "metrics/bed_fabric.hpp"
 #include "scenario/derived.hpp"
 
 namespace soilbin {
 
 nlohmann::json summary_json(const Scenario& s, const Engine& engine, const PackingReport& packing,
-                            const TimeseriesRecorder& timeseries, const RunTiming& timing) {
+                            const TimeseriesRecorder& timeseries, const RunTiming& timing,
+                            const metrics::Fabric& initial_fabric) {
     using bonds::FailureMode;
     const World& w = engine.world();
     const double particle_steps = static_cast<double>(w.discs.size()) * static_cast<double>(w.step);
@@ -49,6 +51,7 @@ nlohmann::json summary_json(const Scenario& s, const Engine& engine, const Packi
           {"settle_wall_time_s", timing.settle_wall_time_s},
           {"ke_per_disc_at_bonding_J", packing.ke_per_disc_at_bonding_J},
           {"surface_top_m", packing.surface_top_m}}},
+        {"fabric", metrics::fabric_summary(initial_fabric, metrics::intact_bond_fabric(w))},
         {"engine_details", engine.details()},
     };
 }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engines/engine.hpp"
+#include "metrics/fabric.hpp"
 #include "observers/timeseries_csv.hpp"
 #include "simulation/prepare_packing.hpp"
 
@@ -14,7 +15,10 @@ struct RunTiming {
     int threads = 1;
 };
 
+// `initial_fabric` is the bed's at t = 0 (the World has moved on since); the
+// final fabric is the engine's World's intact bonds.
 nlohmann::json summary_json(const Scenario& scenario, const Engine& engine, const PackingReport& packing,
-                            const TimeseriesRecorder& timeseries, const RunTiming& timing);
+                            const TimeseriesRecorder& timeseries, const RunTiming& timing,
+                            const metrics::Fabric& initial_fabric);
 
 }  // namespace soilbin

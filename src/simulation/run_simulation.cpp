@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "engines/engine.hpp"
+#include "metrics/bed_fabric.hpp"
 #include "metrics/failure_metrics.hpp"
 #include "observers/atomic_file.hpp"
 #include "observers/final_state_csv.hpp"
@@ -44,6 +45,7 @@ EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const 
                        double settle_wall_time_s, const RunOptions& options, Progress& progress) {
     const std::string particles_initial = particles_csv(engine->world().discs);
     const pictures::DiscPositions bed_at_bonding = metrics::disc_positions(engine->world().discs);
+    const metrics::Fabric fabric_at_bonding = metrics::intact_bond_fabric(engine->world());  // t = 0: every bond
     RunTiming timing;
     timing.threads = options.threads;
     timing.settle_wall_time_s = settle_wall_time_s;
@@ -69,7 +71,7 @@ EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const 
     }
     timing.wall_time_s = seconds_since(run_start);
 
-    run.summary = summary_json(s, *engine, packing, timeseries, timing);
+    run.summary = summary_json(s, *engine, packing, timeseries, timing, fabric_at_bonding);
     run.summary["metrics"] = metrics::failure_metrics(metrics::metrics_input(s, bed_at_bonding, engine->world()));
     std::filesystem::create_directories(options.out_dir);
     const auto& out = options.out_dir;

@@ -1,6 +1,6 @@
-// `soilbin metrics RESULTS_DIR`: recomputing a run's failure metrics from its
-// saved files gives back what the run wrote, and the other keys of
-// summary.json survive; a folder without the files is refused by name.
+// `soilbin metrics RESULTS_DIR`: recomputing a run's failure metrics and
+// fabric from its saved files gives back what the run wrote, and the other
+// keys of summary.json survive; a folder without the files is refused by name.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -21,23 +21,27 @@ const fs::path scratch = fs::temp_directory_path() / "soilbin-metrics-command-te
 
 // The recomputed metrics read the particle files, written with 10 significant
 // digits, where the run used the World's doubles: numbers agree to ~1e-9
-// relative (1e-7 allowed); counts, names and nulls exactly.
-void check_same(const nlohmann::json& got, const nlohmann::json& want, const std::string& where) {
+// relative (1e-7 allowed); counts, names and nulls exactly. `margin` is for
+// values that are sums of terms that cancel (the fabric tensor's xy, ~1e-4 of
+// unit vectors' products, moves by ~1e-11 with the positions' last digit).
+void check_same(const nlohmann::json& got, const nlohmann::json& want, const std::string& where,
+                double margin = 1e-12) {
     INFO(where);
     if (want.is_number_float() || (want.is_number() && got.is_number_float())) {
         REQUIRE(got.is_number());
-        CHECK(got.get<double>() == Approx(want.get<double>()).epsilon(1e-7).margin(1e-12));
+        CHECK(got.get<double>() == Approx(want.get<double>()).epsilon(1e-7).margin(margin));
     } else if (want.is_object()) {
         REQUIRE(got.is_object());
         CHECK(got.size() == want.size());
         for (const auto& [key, value] : want.items()) {
             REQUIRE(got.contains(key));
-            check_same(got[key], value, where + "." + key);
+            check_same(got[key], value, where + "." + key, margin);
         }
     } else if (want.is_array()) {
         REQUIRE(got.is_array());
         REQUIRE(got.size() == want.size());
-        for (std::size_t k = 0; k < want.size(); ++k) check_same(got[k], want[k], where + "[" + std::to_string(k) + "]");
+        for (std::size_t k = 0; k < want.size(); ++k)
+            check_same(got[k], want[k], where + "[" + std::to_string(k) + "]", margin);
     } else {
         CHECK(got == want);
     }
@@ -54,6 +58,13 @@ TEST_CASE("metrics recomputed from a small-bin run equal those the run wrote, th
     REQUIRE(r.exit_code == 0);
     const nlohmann::json written = nlohmann::json::parse(read_text((out / "summary.json").string()));
     REQUIRE(written["metrics"]["failure_zones"][0]["area_m2"].get<double>() > 0.0);  // something to compare
+    // The fabric at t = 0 is of every bond installed, the final one of those left intact.
+    const nlohmann::json& fabric = written["fabric"];
+    CHECK(fabric["initial"]["bonds"] == written["bonds_initial"]);
+    CHECK(fabric["final"]["bonds"] == written["bonds_intact"]);
+    CHECK(fabric["initial"]["discs"] == written["elements"]);
+    REQUIRE(written["bonds_intact"].get<int>() < written["bonds_initial"].get<int>());  // the fabrics differ
+    CHECK(fabric["final"]["coordination_number"].get<double>() < fabric["initial"]["coordination_number"].get<double>());
 
     const auto again = run_soilbin("metrics " + out.string());
     REQUIRE(again.exit_code == 0);
@@ -61,11 +72,15 @@ TEST_CASE("metrics recomputed from a small-bin run equal those the run wrote, th
     CHECK_THAT(again.output, Catch::Contains("mean_power_W"));
     CHECK_THAT(again.output, Catch::Contains("shank"));
     CHECK_THAT(again.output, Catch::Contains("undisturbed broken fraction"));
+    CHECK_THAT(again.output, Catch::Contains("mean_abs_psi6"));
     const nlohmann::json rewritten = nlohmann::json::parse(read_text((out / "summary.json").string()));
     check_same(rewritten["metrics"], written["metrics"], "metrics");
+    check_same(rewritten["fabric"], written["fabric"], "fabric", 1e-9);
     nlohmann::json rest = written, rest_after = rewritten;
-    rest.erase("metrics");
-    rest_after.erase("metrics");
+    for (const char* recomputed : {"metrics", "fabric"}) {
+        rest.erase(recomputed);
+        rest_after.erase(recomputed);
+    }
     CHECK(rest_after == rest);
     for (const auto& entry : fs::directory_iterator(out)) CHECK_THAT(entry.path().string(), !Catch::Contains(".tmp"));
 
