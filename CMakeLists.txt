@@ -81,6 +81,7 @@ add_library(soilbin_core STATIC
   src/pictures/bin_picture.cpp
   src/pictures/plot.cpp
   src/pictures/run_plots.cpp
+  src/pictures/bond_rose.cpp
   src/pictures/png_file.cpp
   src/pictures/image_file.cpp
   src/pictures/saved_run.cpp
@@ -186,6 +187,7 @@ if(SOILBIN_TESTS)
     tests/pictures/render_test.cpp
     tests/pictures/png_file_test.cpp
     tests/pictures/overlays_test.cpp
+    tests/pictures/bond_rose_test.cpp
     tests/metrics/failure_zone_test.cpp
     tests/metrics/plane_angle_test.cpp
     tests/metrics/outer_plane_test.cpp

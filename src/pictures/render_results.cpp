@@ -139,7 +139,8 @@ std::vector<fs::path> render_results(const fs::path& dir, const RenderOptions& o
                                                          [&](cairo_t* cr) { draw_state(cr, st); })};
             });
         jobs.push_back([&, format] {
-            return write_run_plots(plots, format, run.scenario, run.timeseries, run.initial, run.final_state().discs);
+            return write_run_plots(plots, format, run.scenario, run.timeseries, run.initial, run.final_state().discs,
+                                   run.bonds);
         });
     }
     return run_jobs(jobs);

@@ -4,7 +4,7 @@
 //   pictures/snapshot_<ms>ms.png  one per snapshot (snapshots/index.json)
 //   pictures/strip.png            the snapshots one under the other (the paper's Fig. 14)
 //   pictures/final.png            the end of the run
-//   plots/bonds_broken.png, tool_forces.png, kinetic_energy.png, surface_profile.png
+//   plots/bonds_broken.png, tool_forces.png, kinetic_energy.png, surface_profile.png, bond_rose.png
 // Each is written whole (image_file.hpp). `soilbin run` calls it at the end.
 #include <filesystem>
 #include <vector>

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <tuple>
 
+#include "pictures/bond_rose.hpp"
+
 namespace soilbin::pictures {
 
 namespace {
@@ -120,7 +122,8 @@ PlotSpec surface_profile_plot(const SurfaceProfile& initial, const SurfaceProfil
 
 std::vector<std::filesystem::path> write_run_plots(const std::filesystem::path& folder, ImageFormat format,
                                                    const Scenario& scenario, const Timeseries& timeseries,
-                                                   const DiscPositions& initial, const DiscPositions& final_discs) {
+                                                   const DiscPositions& initial, const DiscPositions& final_discs,
+                                                   const std::vector<SavedBond>& bonds) {
     std::vector<std::filesystem::path> written;
     const Rect whole{0, 0, kPlotWidth_px, kPlotHeight_px};
     auto one = [&](const char* stem, const PlotSpec& plot) {
@@ -149,6 +152,7 @@ std::vector<std::filesystem::path> write_run_plots(const std::filesystem::path& 
     one("kinetic_energy", kinetic_energy_plot(timeseries));
     one("surface_profile", surface_profile_plot(surface_profile(initial, scenario.bin.width_m),
                                                 surface_profile(final_discs, scenario.bin.width_m)));
+    written.push_back(write_bond_rose(folder, format, initial, bonds));
     return written;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// The plots of a run, from timeseries.csv and the particle files: bonds
-// broken by mode, each tool's vertical and horizontal force, the kinetic
-// energy, and the final surface profile against the initial one.
+// The plots of a run, from timeseries.csv, the particle files and
+// bonds_final.csv: bonds broken by mode, each tool's vertical and horizontal
+// force, the kinetic energy, the final surface profile against the initial
+// one, and the roses of the bonds' orientations (bond_rose.hpp).
 #include <filesystem>
 #include <vector>
 
@@ -23,10 +24,11 @@ PlotSpec prescribed_disc_plot(const Timeseries& timeseries, bool torque);
 PlotSpec surface_profile_plot(const SurfaceProfile& initial, const SurfaceProfile& final_profile);
 
 // Writes bonds_broken, tool_forces (with tools), prescribed_discs (with
-// prescribed discs), kinetic_energy and surface_profile into `folder` in
-// `format`; returns the paths written.
+// prescribed discs), kinetic_energy, surface_profile and bond_rose into
+// `folder` in `format`; returns the paths written.
 std::vector<std::filesystem::path> write_run_plots(const std::filesystem::path& folder, ImageFormat format,
                                                    const Scenario& scenario, const Timeseries& timeseries,
-                                                   const DiscPositions& initial, const DiscPositions& final_discs);
+                                                   const DiscPositions& initial, const DiscPositions& final_discs,
+                                                   const std::vector<SavedBond>& bonds);
 
 }  // namespace soilbin::pictures

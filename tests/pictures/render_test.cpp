@@ -134,7 +134,7 @@ int lightest_along(const Png& png, const PixelMap& map, Vec2 a, Vec2 b) {
 TEST_CASE("intact bonds are dark lines between the centres, broken ones are left out", "[pictures][render]") {
     const fs::path dir = hand_made_results("1");
     const auto written = render_results(dir, RenderOptions{});
-    CHECK(written.size() == 8);  // 2 snapshots, final, strip, 4 plots
+    CHECK(written.size() == 9);  // 2 snapshots, final, strip, 5 plots
     BinSettings bin;
     bin.width_m = 0.10;
     bin.depth_m = 0.05;
@@ -154,7 +154,8 @@ TEST_CASE("intact bonds are dark lines between the centres, broken ones are left
     CHECK(after.darkest_near(map.to_px({0.04, -0.005})) < 400);
     CHECK(after.darkest_near(map.to_px({0.04, -0.005})) == before.darkest_near(map.to_px({0.04, -0.005})));
 
-    for (const char* plot : {"bonds_broken.png", "tool_forces.png", "kinetic_energy.png", "surface_profile.png"})
+    for (const char* plot :
+         {"bonds_broken.png", "tool_forces.png", "kinetic_energy.png", "surface_profile.png", "bond_rose.png"})
         CHECK(fs::file_size(dir / "plots" / plot) > 1000);
     CHECK(fs::exists(dir / "pictures" / "strip.png"));
 }
@@ -217,7 +218,7 @@ TEST_CASE("the pictures drawn on several threads are those of one thread, byte f
     const auto one = render_with(1);
     const auto several = render_with(3);
     omp_set_num_threads(threads);
-    REQUIRE(one.size() == 8);
+    REQUIRE(one.size() == 9);
     CHECK(one == several);
 }
 
@@ -225,7 +226,7 @@ TEST_CASE("a results folder without snapshots gets the final picture and the plo
     const fs::path dir = hand_made_results("4");
     fs::remove_all(dir / "snapshots");
     const auto written = render_results(dir, RenderOptions{});
-    CHECK(written.size() == 5);  // final and 4 plots
+    CHECK(written.size() == 6);  // final and 5 plots
     CHECK(fs::exists(dir / "pictures" / "final.png"));
     CHECK_FALSE(fs::exists(dir / "pictures" / "strip.png"));
 }
@@ -277,7 +278,8 @@ TEST_CASE("a run saves its snapshots and pictures, and soilbin render re-creates
                                          out / "pictures" / "snapshot_00000ms.png",
                                          out / "pictures" / "snapshot_00020ms.png",
                                          out / "plots" / "bonds_broken.png", out / "plots" / "tool_forces.png",
-                                         out / "plots" / "kinetic_energy.png", out / "plots" / "surface_profile.png"};
+                                         out / "plots" / "kinetic_energy.png", out / "plots" / "surface_profile.png",
+                                         out / "plots" / "bond_rose.png"};
     for (const fs::path& p : pictures) CHECK(fs::exists(p));
     for (const char* folder : {"pictures", "plots", "snapshots"})
         for (const auto& entry : fs::directory_iterator(out / folder))
