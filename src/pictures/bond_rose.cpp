@@ -27,6 +27,8 @@ std::string grouped(std::size_t n) {
     return out;
 }
 
+std::string bonds_text(std::size_t n) { return grouped(n) + (n == 1 ? " bond" : " bonds"); }
+
 // A point at `deg` counter-clockwise from +x, on the page (y down).
 double page_x(double cx, double r, double deg) { return cx + r * std::cos(deg * kPi / 180.0); }
 double page_y(double cy, double r, double deg) { return cy - r * std::sin(deg * kPi / 180.0); }
@@ -86,7 +88,7 @@ void draw_rose(cairo_t* cr, Rect area, const Rose& rose) {
     const auto [cx, cy, radius] = rose_frame(area);
     set_colour(cr, kInk);
     draw_text(cr, cx, area.y + 20.0, rose.label, kText * 1.15, Align::centre, Align::start, true);
-    draw_text(cr, cx, area.y + 20.0 + 1.6 * kText, "n = " + grouped(rose.total) + " bonds", kText, Align::centre,
+    draw_text(cr, cx, area.y + 20.0 + 1.6 * kText, "n = " + bonds_text(rose.total), kText, Align::centre,
               Align::start);
 
     // Rings at quarters of the largest bin, spokes every 30 degrees.
@@ -137,7 +139,7 @@ void draw_rose(cairo_t* cr, Rect area, const Rose& rose) {
     if (largest > 0) {
         char bin[16];
         std::snprintf(bin, sizeof bin, "%g", width_deg);
-        draw_text(cr, cx, below, "outer ring: " + grouped(largest) + " bonds per " + bin + kDeg + " bin", 0.9 * kText,
+        draw_text(cr, cx, below, "outer ring: " + bonds_text(largest) + " per " + bin + kDeg + " bin", 0.9 * kText,
                   Align::centre, Align::start);
         draw_text(cr, cx, below + 1.4 * kText, "dashed: uniform directions", 0.9 * kText, Align::centre, Align::start);
     } else {
