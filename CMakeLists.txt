@@ -84,6 +84,7 @@ add_library(soilbin_core STATIC
   src/pictures/bin_picture.cpp
   src/pictures/plot.cpp
   src/pictures/run_plots.cpp
+  src/pictures/bond_rose.cpp
   src/pictures/png_file.cpp
   src/pictures/image_file.cpp
   src/pictures/saved_run.cpp
@@ -100,6 +101,8 @@ add_library(soilbin_core STATIC
   src/metrics/failure_metrics.cpp
   src/metrics/recompute_metrics.cpp
   src/metrics/metrics_table.cpp
+  src/metrics/fabric.cpp
+  src/metrics/bed_fabric.cpp
   src/viewer/view_page.cpp
   src/cli/commands.cpp
 )
@@ -188,6 +191,7 @@ if(SOILBIN_TESTS)
     tests/pictures/render_test.cpp
     tests/pictures/png_file_test.cpp
     tests/pictures/overlays_test.cpp
+    tests/pictures/bond_rose_test.cpp
     tests/metrics/failure_zone_test.cpp
     tests/metrics/plane_angle_test.cpp
     tests/metrics/outer_plane_test.cpp
@@ -197,6 +201,7 @@ if(SOILBIN_TESTS)
     tests/metrics/tool_power_test.cpp
     tests/metrics/metrics_input_test.cpp
     tests/metrics/metrics_table_test.cpp
+    tests/metrics/fabric_test.cpp
     tests/teaching/bond_demos_test.cpp
     tests/teaching/beam_demo_test.cpp
     tests/teaching/soil_demos_test.cpp
