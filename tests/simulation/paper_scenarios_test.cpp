@@ -66,8 +66,17 @@ TEST_CASE("two curved shanks crack the bed above their tips and leave the rest i
     // 0.25 s is three vibration cycles, after the scenario's full settling.
     const fs::path out = fs::temp_directory_path() / "soilbin-paper-two-curved-shanks";
     const auto s = run_paper("two-curved-shanks", {"run.duration_s=0.25"}, out);
-    // The paper's 13,167 elements, within 3% (docs/paper-reconstruction.md).
-    CHECK(s["elements"].get<double>() == Approx(13167).epsilon(0.03));
+    // A disordered bed (docs/paper-reconstruction.md): bonds in every direction,
+    // about a quarter of them within 7.5 degrees of 0/60/120 (a lattice: 0.92),
+    // and less local sixfold order than the lattice's 0.93.
+    const auto& fabric = s["fabric"]["initial"];
+    CHECK(fabric["fraction_near_lattice"].get<double>() < 0.30);
+    CHECK(fabric["mean_abs_psi6"].get<double>() < 0.75);
+    // Such a bed of 8 and 7 mm discs jams near a solid fraction of 0.77, so it
+    // holds 8-9% fewer elements than the paper's 13,167 (the trade-off measured
+    // in docs/paper-reconstruction.md): between 88% and 95% of it.
+    CHECK(s["elements"].get<double>() > 0.88 * 13167);
+    CHECK(s["elements"].get<double>() < 0.95 * 13167);
     // Table 2's bonds are far weaker in tension (23.6 N at 35 um) than in shear
     // (65.9 N after 0.73 mm of slip): breaks are tensile with few exceptions
     // (docs/physics.md). A shear limit that ignored the cohesion would break
@@ -104,4 +113,16 @@ TEST_CASE("the centre chisel and the three-tool arrangement run end to end", "[p
         CHECK(s["bonds_intact"].get<int>() > 0.9 * s["bonds_initial"].get<int>());
         CHECK(fs::exists(out / "bonds_final.csv"));
     }
+}
+
+TEST_CASE("the paper's bed at rest: with the shanks held still for 0.3 s no bond breaks", "[paper][slow]") {
+    // The bed is bonded where it settled, with its velocities zeroed and its
+    // tangential springs started from zero; neither may crack it by itself.
+    const fs::path out = fs::temp_directory_path() / "soilbin-paper-at-rest";
+    const auto s = run_paper("two-curved-shanks",
+                             {"run.duration_s=0.3", "run.frames_every_s=0", "tools[0].motion.kind=static",
+                              "tools[1].motion.kind=static"},
+                             out);
+    CHECK(s["bonds_initial"].get<int>() > 15000);
+    CHECK(s["bonds_intact"] == s["bonds_initial"]);
 }
