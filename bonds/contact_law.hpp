@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "bonds/failure_mode.hpp"
+#include "bonds/normal_joints.hpp"
 
 namespace soilbin::bonds {
 
@@ -27,6 +28,7 @@ struct LawParams {
     double tan_phi = 0.0;         // tan of the friction angle (eqs. 5, 9, 10)
     double cohesion_N = 0.0;      // C (eqs. 5, 6)
     double dc = 0.0;              // d_c (eq. 1)
+    NormalJoints joints = NormalJoints::fig5;  // what may act one way only (Fig. 5)
 };
 
 struct PairKinematics {
@@ -46,6 +48,46 @@ struct PairForce {
     FailureMode failed = FailureMode::none;  // set on the step a bond breaks
 };
 
+// Fig. 5's joints as the bound each normal spring-dashpot may not cross: the
+// no-tension joint keeps eq. 2's force at or above the floor, the
+// no-compression joint keeps eq. 3's at or below the ceiling. Under
+// NormalJoints::linear neither bound is ever crossed, so the force is eq. 2 or
+// 3 itself, bit for bit. (A bound rather than a flag, so that the kernel's
+// branch-free copy of the law is a max, a min and a select.) The joints bound
+// f_n only: the Coulomb limits of eqs. 5, 9 and 10 take the spring force e_n.
+inline double compression_floor_N(const LawParams& p) {
+    return p.joints == NormalJoints::fig5 ? 0.0 : -INFINITY;
+}
+inline double tension_ceiling_N(const LawParams& p) {
+    return p.joints == NormalJoints::fig5 ? 0.0 : INFINITY;
+}
+
+// The normal force of the spring force en_N and its dashpot (eq. 2 or 3)
+// through its joint. A force held at the joint's bound has no dashpot in it,
+// so none is reported to the implicit scheme (bonds/implicit_damping.hpp).
+inline void compression_normal(const LawParams& p, const PairKinematics& k, double en_N, PairForce& f) {
+    const double fn_N = en_N - p.eta_n_Ns_per_m * k.vn_m_per_s;  // eq. 2
+    const double floor_N = compression_floor_N(p);
+    if (fn_N < floor_N) {                                       // Fig. 5: no tension
+        f.fn_N = floor_N;
+        f.cn_Ns_per_m = 0.0;
+    } else {
+        f.fn_N = fn_N;
+        f.cn_Ns_per_m = p.eta_n_Ns_per_m;
+    }
+}
+inline void tension_normal(const LawParams& p, const PairKinematics& k, double en_N, PairForce& f) {
+    const double fn_N = en_N - p.eta_t_Ns_per_m * k.vn_m_per_s;  // eq. 3
+    const double ceiling_N = tension_ceiling_N(p);
+    if (fn_N > ceiling_N) {                                     // Fig. 5: no compression
+        f.fn_N = ceiling_N;
+        f.cn_Ns_per_m = 0.0;
+    } else {
+        f.fn_N = fn_N;
+        f.cn_Ns_per_m = p.eta_t_Ns_per_m;
+    }
+}
+
 // Tangential spring increment, eq. 4: e_s += k_sp du_s with du_s = vt dt, the
 // relative tangential displacement of the contact points during the step.
 inline void advance_tangential_spring(const LawParams& p, const PairKinematics& k, double dt_s,
@@ -53,9 +95,10 @@ inline void advance_tangential_spring(const LawParams& p, const PairKinematics& 
     es_N += p.ks_N_per_m * k.vt_m_per_s * dt_s;
 }
 
-// A touching pair without cohesion: eq. 2 in the normal direction, the spring
-// capped at Coulomb's limit (eq. 10) while sliding. es_N is the pair's history;
-// it is cleared when the pair separates.
+// A touching pair without cohesion: eq. 2 in the normal direction (through the
+// no-tension joint under Fig. 5), the spring capped at Coulomb's limit
+// (eq. 10) while sliding. es_N is the pair's history; it is cleared when the
+// pair separates.
 inline PairForce frictional_contact(const LawParams& p, const PairKinematics& k, double dt_s,
                                     double& es_N) {
     PairForce f;
@@ -64,8 +107,7 @@ inline PairForce frictional_contact(const LawParams& p, const PairKinematics& k,
         return f;
     }
     const double en = p.kn_N_per_m * k.delta_m;                 // [e_n]_t of eq. 2
-    f.fn_N = en - p.eta_n_Ns_per_m * k.vn_m_per_s;              // eq. 2
-    f.cn_Ns_per_m = p.eta_n_Ns_per_m;
+    compression_normal(p, k, en, f);                            // eq. 2
     advance_tangential_spring(p, k, dt_s, es_N);
     const double limit = en * p.tan_phi;                        // eq. 10
     if (std::fabs(es_N) > limit) {
@@ -93,8 +135,7 @@ inline PairForce bonded_pair(const LawParams& p, const PairKinematics& k, double
     advance_tangential_spring(p, k, dt_s, es_N);
     if (k.delta_m > 0.0) {
         const double en = p.kn_N_per_m * k.delta_m;             // eq. 2
-        f.fn_N = en - p.eta_n_Ns_per_m * k.vn_m_per_s;
-        f.cn_Ns_per_m = p.eta_n_Ns_per_m;
+        compression_normal(p, k, en, f);
         if (std::fabs(es_N) > en * p.tan_phi + p.cohesion_N) {  // eq. 5 violated
             intact = false;
             f.failed = FailureMode::shear_compression;
@@ -104,8 +145,7 @@ inline PairForce bonded_pair(const LawParams& p, const PairKinematics& k, double
         }
     } else {
         const double en = p.kt_N_per_m * k.delta_m;             // eq. 3 (en <= 0: tension)
-        f.fn_N = en - p.eta_t_Ns_per_m * k.vn_m_per_s;
-        f.cn_Ns_per_m = p.eta_t_Ns_per_m;
+        tension_normal(p, k, en, f);
         if (std::fabs(es_N) > p.cohesion_N) {                   // eq. 6 violated
             intact = false;
             f = PairForce{};

@@ -183,6 +183,9 @@ int command_info(const Arguments& a) {
                 s.contact.dc * s.packing.diameters_m.back(), 0.5 * s.packing.diameters_m.back());
     std::printf("damping scheme    %s\n",
                 s.contact.damping == DampingScheme::implicit_per_disc ? "implicit per disc" : "explicit (paper)");
+    std::printf("normal joints     %s\n", s.contact.joints == bonds::NormalJoints::fig5
+                                                ? "Fig. 5 (eq. 2 never pulls, eq. 3 never pushes)"
+                                                : "linear (eqs. 2 and 3 as written)");
     std::printf("time step         dt = %.3g s; eq. 11 bound %.3g s; spring bound %.3g s; explicit-dashpot bound "
                 "%.3g s%s\n",
                 s.run.dt_s, dt.eq11_s, dt.spring_s, dt.explicit_damping_s,

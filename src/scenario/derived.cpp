@@ -63,6 +63,7 @@ bonds::LawParams soil_law(const Scenario& scenario) {
     p.tan_phi = std::tan(c.friction_deg * std::numbers::pi / 180.0);
     p.cohesion_N = c.cohesion_N;
     p.dc = c.dc;
+    p.joints = c.joints;
     return p;
 }
 

@@ -217,6 +217,9 @@ ContactSettings read_contact(TomlReader& r) {
     const auto damping =
         read_kind(r, "contact.damping", "dashpot scheme", {"implicit", "explicit"}, std::string("implicit"));
     c.damping = damping == "explicit" ? DampingScheme::explicit_paper : DampingScheme::implicit_per_disc;
+    const auto joints = read_kind(r, "contact.joints", "the normal joints of Fig. 5, or eqs. 2 and 3 as written",
+                                  {"fig5", "linear"}, std::string("fig5"));
+    c.joints = joints == "linear" ? bonds::NormalJoints::linear : bonds::NormalJoints::fig5;
     return c;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bonds/normal_joints.hpp"
 #include "geometry/vec2.hpp"
 
 namespace soilbin {
@@ -68,6 +69,7 @@ struct ContactSettings {
     double eta_t_Ns_per_m = -1.0;
     double eta_s_Ns_per_m = -1.0;
     DampingScheme damping = DampingScheme::implicit_per_disc;
+    bonds::NormalJoints joints = bonds::NormalJoints::fig5;  // Fig. 5's one-way joints, or eqs. 2 and 3 as written
 };
 
 // One convex piece of a tool, vertices counter-clockwise, in metres, at the

@@ -4,6 +4,7 @@
 // double precision, the Box2D hybrid to its float positions (kFloatTolerance).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -58,8 +59,11 @@ Prepare spin_both(double vt_m_per_s) {
 
 TEST_CASE("two bonded discs pulled apart break in tension at the step eq. 1 predicts", "[micro][tension]") {
     const std::string name = GENERATE("reference", "box2d");
+    const bonds::NormalJoints joints = GENERATE(bonds::NormalJoints::fig5, bonds::NormalJoints::linear);
+    const bool fig5 = joints == bonds::NormalJoints::fig5;
     const double tol = tolerance(name);
-    const Scenario s = testing::paper_soil_scenario();
+    Scenario s = testing::paper_soil_scenario();
+    s.contact.joints = joints;
     const double overlap0 = 1.05e-5, v = 0.01;  // m, m/s (each disc moves at v/2)
     auto engine = bonded_pair(name, s, overlap0, true, [v](World& w) { w.discs.vx_m_per_s = {-0.5 * v, 0.5 * v}; });
     World& w = engine->world();
@@ -71,8 +75,11 @@ TEST_CASE("two bonded discs pulled apart break in tension at the step eq. 1 pred
     for (int k = 0; k < expected_step; ++k) {
         engine->step();
         const double overlap = overlap0 - k * v * dt;
-        // Force on disc 1 along +x is fn: k delta minus the dashpot on the opening speed v.
-        const double fn = overlap > 0 ? 9e5 * overlap - eta_n * v : 6.75e5 * overlap - eta_t * v;  // eqs. 2, 3
+        // Force on disc 1 along +x is fn: k delta minus the dashpot on the opening speed v,
+        // which under Fig. 5 cannot make the compression branch pull (below 2.26 um of overlap).
+        const double compression = 9e5 * overlap - eta_n * v, tension = 6.75e5 * overlap - eta_t * v;  // eqs. 2, 3
+        const double fn = overlap > 0 ? (fig5 ? std::max(0.0, compression) : compression)
+                                      : (fig5 ? std::min(0.0, tension) : tension);
         REQUIRE(w.discs.fx_N[1] == Approx(fn).epsilon(tol).margin(force_margin_N(name)));
         REQUIRE(w.bonds.intact_count() == 1);
     }
@@ -164,8 +171,10 @@ TEST_CASE("a disc dropped on the floor rebounds with a linear spring-dashpot's r
     // e = exp(-pi zeta / sqrt(1 - zeta^2)). With eta = sqrt(2 m_2 k) and m = m_2,
     // zeta = 1/sqrt(2) and e = exp(-pi) = 0.0432. A small dt makes the discrete
     // contact (about 18 steps at Table 2's dt) follow the continuous solution.
+    // That is the law without Fig. 5's joint, which lets the dashpot pull while the disc leaves.
     const std::string name = GENERATE("reference", "box2d");
     Scenario s = testing::paper_soil_scenario();
+    s.contact.joints = bonds::NormalJoints::linear;
     s.run.dt_s = 1e-6;
     const double v0 = 0.5;
     CHECK(rebound_speed(name, s, v0) / v0 == Approx(std::exp(-std::numbers::pi)).epsilon(0.02));
@@ -174,6 +183,48 @@ TEST_CASE("a disc dropped on the floor rebounds with a linear spring-dashpot's r
     const double zeta = 20.0 / (2.0 * std::sqrt(0.023 * 9e5));
     CHECK(rebound_speed(name, s, v0) / v0 ==
           Approx(std::exp(-std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta))).epsilon(0.01));
+}
+
+namespace {
+// The restitution of m x'' = -max(0, k x + eta x') (x the overlap, from x = 0
+// at x' = v0 > 0): the damped oscillator until its force k x + eta x' first
+// reaches zero, the disc's speed then being all it keeps. With
+// a = eta / 2m and wd = sqrt(k/m - a^2), x = (v0/wd) e^(-a t) sin(wd t); the
+// force's zero is found by bisection on (0, pi/wd], where x is back to 0 and
+// the force is -eta v0 e^(-a pi/wd) < 0.
+double clamped_restitution(double m_kg, double k_N_per_m, double eta_Ns_per_m) {
+    const double a = eta_Ns_per_m / (2.0 * m_kg), wd = std::sqrt(k_N_per_m / m_kg - a * a);
+    auto x = [&](double t) { return std::exp(-a * t) * std::sin(wd * t) / wd; };  // per unit v0
+    auto xdot = [&](double t) { return std::exp(-a * t) * (std::cos(wd * t) - a / wd * std::sin(wd * t)); };
+    auto force = [&](double t) { return k_N_per_m * x(t) + eta_Ns_per_m * xdot(t); };
+    double lo = 0.0, hi = std::numbers::pi / wd;
+    for (int k = 0; k < 200; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (force(mid) > 0.0 ? lo : hi) = mid;
+    }
+    return -xdot(0.5 * (lo + hi));
+}
+}  // namespace
+
+TEST_CASE("a disc dropped on the floor rebounds with Fig. 5's restitution: the dashpot does not pull",
+          "[micro][rebound][joints]") {
+    const std::string name = GENERATE("reference", "box2d");
+    Scenario s = testing::paper_soil_scenario();
+    REQUIRE(s.contact.joints == bonds::NormalJoints::fig5);
+    s.run.dt_s = 1e-6;
+    const double v0 = 0.5, m = 0.023, k = 9e5;
+    // Table 2's eta = sqrt(2 m_2 k) = 203.5 N s/m, zeta = 1/sqrt(2): the force
+    // vanishes at wd t = pi/2, where e = exp(-pi/2) = 0.208 (the linear law's: exp(-pi) = 0.043).
+    const double eta = std::sqrt(2 * m * k);
+    const double e = clamped_restitution(m, k, eta);
+    CHECK(e == Approx(std::exp(-std::numbers::pi / 2)).epsilon(1e-9));
+    CHECK(rebound_speed(name, s, v0) / v0 == Approx(e).epsilon(0.005));
+    // A lighter dashpot, 20 N s/m: nearer to elastic, and nearer to the linear law.
+    s.contact.eta_n_Ns_per_m = 20.0;
+    const double e_light = clamped_restitution(m, k, 20.0);
+    const double zeta = 20.0 / (2.0 * std::sqrt(m * k));
+    CHECK(e_light > std::exp(-std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta)));
+    CHECK(rebound_speed(name, s, v0) / v0 == Approx(e_light).epsilon(0.005));
 }
 
 TEST_CASE("a resting column of discs carries its own weight at each contact", "[micro][column]") {

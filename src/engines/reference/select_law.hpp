@@ -4,6 +4,7 @@
 // law is computed and the one that applies is selected, so each output is the
 // very number the branchy law gives (tests/engines/reference/select_law_test.cpp
 // holds the two equal, bit for bit, over every case).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -26,8 +27,16 @@ inline SelectedForce select_pair_force(const bonds::LawParams& p, double delta_m
     const double es_advanced = es_N + p.ks_N_per_m * vt_m_per_s * dt_s;       // eq. 4
     const bool compressed = delta_m > 0.0;
     const double en_compression = p.kn_N_per_m * delta_m;                      // eq. 2
-    const double fn_compression = en_compression - p.eta_n_Ns_per_m * vn_m_per_s;
-    const double fn_tension = p.kt_N_per_m * delta_m - p.eta_t_Ns_per_m * vn_m_per_s;  // eq. 3
+    // Through Fig. 5's joints (bonds::compression_normal, bonds::tension_normal):
+    // std::max(x, floor_N) is (x < floor_N ? floor_N : x), the branchy law's test;
+    // std::min(x, ceiling_N) is (ceiling_N < x ? ceiling_N : x).
+    const double floor_N = bonds::compression_floor_N(p), ceiling_N = bonds::tension_ceiling_N(p);
+    const double fn_compression_free = en_compression - p.eta_n_Ns_per_m * vn_m_per_s;
+    const double fn_compression = std::max(fn_compression_free, floor_N);
+    const double cn_compression = fn_compression_free < floor_N ? 0.0 : p.eta_n_Ns_per_m;
+    const double fn_tension_free = p.kt_N_per_m * delta_m - p.eta_t_Ns_per_m * vn_m_per_s;  // eq. 3
+    const double fn_tension = std::min(fn_tension_free, ceiling_N);
+    const double cn_tension = fn_tension_free > ceiling_N ? 0.0 : p.eta_t_Ns_per_m;
     const double fs_elastic = es_advanced + p.eta_s_Ns_per_m * vt_m_per_s;     // eq. 4
     const double friction = en_compression * p.tan_phi;                        // eqs. 9, 10
     const double es_at_friction = std::copysign(friction, es_advanced);
@@ -50,7 +59,7 @@ inline SelectedForce select_pair_force(const bonds::LawParams& p, double delta_m
                                 static_cast<std::int64_t>(bonds::FailureMode::shear_tension)
                       : 0;
     const double fn_bonded = compressed ? fn_compression : fn_tension;
-    const double cn_bonded = compressed ? p.eta_n_Ns_per_m : p.eta_t_Ns_per_m;
+    const double cn_bonded = compressed ? cn_compression : cn_tension;
     const double es_bonded = shear_compression ? es_at_friction : es_advanced;  // eq. 9
     const double fs_bonded = shear_compression ? es_at_friction : fs_elastic;
     const double cs_bonded = shear_compression ? 0.0 : p.eta_s_Ns_per_m;
@@ -60,7 +69,7 @@ inline SelectedForce select_pair_force(const bonds::LawParams& p, double delta_m
     const bool bond_acts = intact & !bond_force_gone;
     const bool contact_acts = !intact & compressed;
     f.fn_N = bond_acts ? fn_bonded : contact_acts ? fn_compression : 0.0;
-    f.cn_Ns_per_m = bond_acts ? cn_bonded : contact_acts ? p.eta_n_Ns_per_m : 0.0;
+    f.cn_Ns_per_m = bond_acts ? cn_bonded : contact_acts ? cn_compression : 0.0;
     f.es_N = bond_acts ? es_bonded : contact_acts ? es_unbonded : 0.0;
     f.fs_N = bond_acts ? fs_bonded : contact_acts ? fs_unbonded : 0.0;
     f.cs_Ns_per_m = bond_acts ? cs_bonded : contact_acts ? cs_unbonded : 0.0;
