@@ -166,6 +166,7 @@ if(SOILBIN_TESTS)
     tests/packing/strip_order_test.cpp
     tests/engines/reference/neighbour_list_test.cpp
     tests/engines/micro_cases_test.cpp
+    tests/engines/common/disc_loads_test.cpp
     tests/engines/reference/rest_stability_test.cpp
     tests/engines/reference/kernel_order_test.cpp
     tests/engines/reference/select_law_test.cpp

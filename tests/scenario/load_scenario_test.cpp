@@ -301,6 +301,7 @@ TEST_CASE("absent optional keys take their documented defaults", "[scenario]") {
     CHECK(s.contact.eta_t_Ns_per_m == -1.0);
     CHECK(s.contact.eta_s_Ns_per_m == -1.0);
     CHECK(s.contact.damping == DampingScheme::implicit_per_disc);
+    CHECK(s.contact.joints == bonds::NormalJoints::fig5);
     REQUIRE(s.tools.size() == 1);
     CHECK(s.tools[0].friction_deg == Approx(50.9));  // = contact.friction_deg
     CHECK(s.tools[0].motion.start_s == 0.0);
@@ -361,6 +362,30 @@ TEST_CASE("given dashpots and the explicit scheme are read", "[scenario]") {
     CHECK(s.contact.eta_n_Ns_per_m == 150.0);
     CHECK(s.contact.eta_t_Ns_per_m == -1.0);
     CHECK(s.contact.eta_s_Ns_per_m == 0.0);
+}
+
+TEST_CASE("contact.joints is read: Fig. 5's joints or the linear law", "[scenario][joints]") {
+    const Scenario linear =
+        load_scenario_from_string(with(kBase, "dc = 0.005", "dc = 0.005\njoints = \"linear\"\n"), kInline);
+    CHECK(linear.contact.joints == bonds::NormalJoints::linear);
+    const Scenario fig5 =
+        load_scenario_from_string(with(kBase, "dc = 0.005", "dc = 0.005\njoints = \"fig5\"\n"), kInline);
+    CHECK(fig5.contact.joints == bonds::NormalJoints::fig5);
+    const Scenario set = load_scenario_from_string(kBase, kInline, {"contact.joints=linear"});
+    CHECK(set.contact.joints == bonds::NormalJoints::linear);
+}
+
+TEST_CASE("a contact.joints other than fig5 or linear names the key and the choices", "[scenario][errors][joints]") {
+    SECTION("a wrong word") {
+        const std::string text = with(kBase, "dc = 0.005", "dc = 0.005\njoints = \"fig 5\"\n");
+        const std::string m = message_with(errors_of(text), {"contact.joints"});
+        CHECK(m == at_line(text, "\"fig 5\"") +
+                       "contact.joints = \"fig 5\" is not one of \"fig5\", \"linear\" (did you mean \"fig5\"?)");
+    }
+    SECTION("not a string") {
+        const std::string text = with(kBase, "dc = 0.005", "dc = 0.005\njoints = 5\n");
+        message_with(errors_of(text), {"contact.joints"});
+    }
 }
 
 // ------------------------------------------------------------ error classes
