@@ -147,6 +147,17 @@ Box bounds_of(const ToolSettings& tool) {
     return b;
 }
 
+// The paper scenarios' bed: grown with the soil's friction (docs/paper-reconstruction.md).
+void check_paper_bed(const Scenario& s) {
+    CHECK(s.packing.kind == PackingKind::grown);
+    CHECK(s.packing.settle_friction_deg == Approx(50.9));
+    CHECK(s.packing.settle_s == Approx(0.6));
+    CHECK(s.packing.fill_height_m == Approx(0.43));
+    CHECK(s.packing.solid_fraction == Approx(0.80));
+    CHECK(s.packing.grow_start_ratio == Approx(0.7));
+    CHECK(s.packing.grow_s == Approx(0.1));
+}
+
 void check_table2_soil(const Scenario& s) {
     CHECK(s.run.dt_s == Approx(4.0e-5));
     CHECK(s.run.seed == 1u);
@@ -154,8 +165,6 @@ void check_table2_soil(const Scenario& s) {
     CHECK(s.run.output_every_s == Approx(0.001));
     CHECK(s.run.global_damping_per_s == 0.0);
     CHECK(s.bin.wall_friction_deg == Approx(50.9));
-    CHECK(s.packing.kind == PackingKind::grown);  // a disordered bed: docs/paper-reconstruction.md
-    CHECK(s.packing.settle_friction_deg == Approx(50.9));
     CHECK(s.packing.diameters_m == std::vector<double>{0.008, 0.007});
     CHECK(s.packing.masses_kg == std::vector<double>{0.0302, 0.0230});
     CHECK(s.packing.fractions == std::vector<double>{0.05, 0.95});  // reconstruction: docs/paper-reconstruction.md
@@ -229,11 +238,7 @@ TEST_CASE("two-curved-shanks gives Table 2 and section 2.2", "[scenario]") {
     CHECK(s.run.duration_s == Approx(1.3));
     CHECK(s.bin.width_m == Approx(1.60));
     CHECK(s.bin.depth_m == Approx(0.40));
-    CHECK(s.packing.settle_s == Approx(0.6));
-    CHECK(s.packing.fill_height_m == Approx(0.43));
-    CHECK(s.packing.solid_fraction == Approx(0.80));
-    CHECK(s.packing.grow_start_ratio == Approx(0.7));
-    CHECK(s.packing.grow_s == Approx(0.1));
+    check_paper_bed(s);
     check_table2_soil(s);
     REQUIRE(s.tools.size() == 2);
     check_left_shank(s.tools[0]);
@@ -246,6 +251,7 @@ TEST_CASE("center-chisel has one chisel at the working depth", "[scenario]") {
     const Scenario s = load_scenario(kSourceDir / "scenarios/paper/center-chisel.toml");
     CHECK(s.name == "center-chisel");
     CHECK(s.run.duration_s == Approx(1.3));
+    check_paper_bed(s);
     check_table2_soil(s);
     REQUIRE(s.tools.size() == 1);
     check_chisel(s.tools[0], 0.0);
@@ -255,6 +261,7 @@ TEST_CASE("curved-shanks-and-chisel vibrates the chisel after the shanks", "[sce
     const Scenario s = load_scenario(kSourceDir / "scenarios/paper/curved-shanks-and-chisel.toml");
     CHECK(s.name == "curved-shanks-and-chisel");
     CHECK(s.run.duration_s == Approx(2.3));
+    check_paper_bed(s);
     check_table2_soil(s);
     REQUIRE(s.tools.size() == 3);
     check_left_shank(s.tools[0]);
