@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "engines/reference/reference_engine.hpp"
 
@@ -29,6 +30,17 @@ void set_radii(Discs& d, const PackingSettings& p, double ratio) {
     }
 }
 
+// An engine on `world` as growth steps it: no gravity, the settling
+// friction, the growth's dashpot, no tools moving.
+std::unique_ptr<reference::ReferenceEngine> growth_engine(const Scenario& s, World world) {
+    auto engine = std::make_unique<reference::ReferenceEngine>(s, std::move(world));
+    engine->set_gravity_m_per_s2(0.0);
+    engine->set_global_damping_per_s(kGrowthDamping_steps / s.run.dt_s);
+    engine->set_uniform_friction_deg(s.packing.settle_friction_deg);
+    engine->set_tools_frozen(true);
+    return engine;
+}
+
 }  // namespace
 
 World grow_bed(const Scenario& s, World world, std::int64_t& steps, Progress& progress) {
@@ -39,35 +51,29 @@ World grow_bed(const Scenario& s, World world, std::int64_t& steps, Progress& pr
     const std::int64_t steps_per_stage = std::max<std::int64_t>(1, total_steps / stages);
     for (int stage = 1; stage <= stages; ++stage) {
         set_radii(world.discs, p, start + (1.0 - start) * stage / stages);
-        reference::ReferenceEngine engine(s, std::move(world));
-        engine.set_gravity_m_per_s2(0.0);
-        engine.set_global_damping_per_s(kGrowthDamping_steps / s.run.dt_s);
-        engine.set_uniform_friction_deg(p.settle_friction_deg);
-        engine.set_tools_frozen(true);
+        const auto engine = growth_engine(s, std::move(world));
         for (std::int64_t k = 0; k < steps_per_stage; ++k) {
-            engine.step();
+            engine->step();
             ++steps;
-            progress.update("grow", steps * s.run.dt_s, stages * steps_per_stage * s.run.dt_s, steps, engine.world());
+            progress.update("grow", steps * s.run.dt_s, 2 * stages * steps_per_stage * s.run.dt_s, steps,
+                            engine->world());
         }
-        world = engine.take_world();
+        world = engine->take_world();
     }
     // At full size, the last stage's overlaps are let out before gravity acts
     // (so that no disc is shot out by a spring loaded at rest): until none is
     // over 10 um, or for as long again as the growth took.
-    reference::ReferenceEngine engine(s, std::move(world));
-    engine.set_gravity_m_per_s2(0.0);
-    engine.set_global_damping_per_s(kGrowthDamping_steps / s.run.dt_s);
-    engine.set_uniform_friction_deg(p.settle_friction_deg);
-    engine.set_tools_frozen(true);
+    const auto engine = growth_engine(s, std::move(world));
     constexpr double kRelaxedOverlap_m = 1e-5;
     constexpr int kCheckEvery = 20;
     for (std::int64_t k = 0; k < stages * steps_per_stage; ++k) {
-        if (k % kCheckEvery == 0 && engine.max_overlap_m() <= kRelaxedOverlap_m) break;
-        engine.step();
+        if (k % kCheckEvery == 0 && engine->max_overlap_m() <= kRelaxedOverlap_m) break;
+        engine->step();
         ++steps;
-        progress.update("grow", steps * s.run.dt_s, 2 * stages * steps_per_stage * s.run.dt_s, steps, engine.world());
+        progress.update("grow", steps * s.run.dt_s, 2 * stages * steps_per_stage * s.run.dt_s, steps,
+                        engine->world());
     }
-    world = engine.take_world();
+    world = engine->take_world();
     set_radii(world.discs, p, 1.0);
     return world;
 }
