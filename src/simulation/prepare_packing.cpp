@@ -140,6 +140,10 @@ PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
     report.surface_top_m = -s.bin.depth_m;
     for (std::size_t k = 0; k < w.discs.size(); ++k)
         report.surface_top_m = std::max(report.surface_top_m, w.discs.y_m[k] + w.discs.r_m[k]);
+    const double d_max_m = *std::max_element(s.packing.diameters_m.begin(), s.packing.diameters_m.end());
+    if (generated && report.surface_top_m < -d_max_m)
+        progress.warning("the settled bed's highest disc top is " + number_text(-report.surface_top_m) +
+                         " m below the surface y = 0: too few discs to fill the bin (raise packing.fill_height_m)");
     progress.message("packing: " + std::to_string(w.discs.size()) + " discs, " +
                      std::to_string(report.bonds_installed) + " bonds installed after " +
                      std::to_string(report.settle_time_s) + " s of settling");
