@@ -117,7 +117,7 @@ const double eta_t = std::sqrt(2 * 0.023 * 6.75e5);  // 176.21 N s/m
 
 TEST_CASE("the default joints are Fig. 5's", "[bonds][joints]") { CHECK(law.joints == NormalJoints::fig5); }
 
-TEST_CASE("Fig. 5: an unbonded pair opening fast is not pulled; the linear law pulls it", "[bonds][joints]") {
+TEST_CASE("Fig. 5: an unbonded pair opening fast is not pulled, the linear law pulls it", "[bonds][joints]") {
     // delta = 3e-6 m opening at 0.1 m/s: k_np delta - eta_n vn = 2.7 - 20.347 = -17.647 N (eq. 2).
     // (The law does not tell a broken bond from a pair never bonded: both are unbonded.)
     double es = 0.0;

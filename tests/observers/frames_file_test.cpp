@@ -86,7 +86,7 @@ TEST_CASE("a frame packs tool offsets, quantised positions and bond states in th
     CHECK(b[21] == 0);       // intact at t = 0
 }
 
-TEST_CASE("a run writes frames.bin and frames.json; its last frame's bonds are bonds_final.csv", "[frames][slow]") {
+TEST_CASE("a run writes frames.bin and frames.json, its last frame's bonds are bonds_final.csv", "[frames][slow]") {
     // Unique per process: ctest runs tests in parallel, and other build trees may too.
     const fs::path out = fs::temp_directory_path() / ("soilbin-frames-test-" + std::to_string(::getpid()));
     fs::remove_all(out);

@@ -47,7 +47,7 @@ TEST_CASE("a grown bed starts with the count its solid fraction asks for, at the
     CHECK(overlapping == 0);
 }
 
-TEST_CASE("the seed picks a grown bed's start; the same seed the same one", "[packing][grown]") {
+TEST_CASE("the seed picks a grown bed's start, the same seed the same one", "[packing][grown]") {
     Scenario s = grown_scenario();
     const Discs a = grown_start(s), b = grown_start(s);
     CHECK(a.x_m == b.x_m);

@@ -34,7 +34,7 @@ TEST_CASE("the lattice holds the exact type fractions, inside the bin, without o
         if (d.y_m[i + 1] == d.y_m[i]) CHECK(d.x_m[i + 1] - d.x_m[i] >= d.r_m[i] + d.r_m[i + 1] - 1e-12);
 }
 
-TEST_CASE("the seed picks the arrangement; the same seed the same one", "[packing]") {
+TEST_CASE("the seed picks the arrangement, the same seed the same one", "[packing]") {
     Scenario s = lattice_scenario();
     const Discs a = lattice_packing(s), b = lattice_packing(s);
     CHECK(a.type == b.type);

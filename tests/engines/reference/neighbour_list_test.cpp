@@ -76,7 +76,7 @@ TEST_CASE("in a loose bed the active pairs are those within the active skin, and
     CHECK(as_set(list.pairs()) == brute_force(d, 0.0002));
 }
 
-TEST_CASE("a pair with an intact bond or a spring stays active however far apart; a broken bond lets it go",
+TEST_CASE("a pair with an intact bond or a spring stays active however far apart, a broken bond lets it go",
           "[neighbours]") {
     Discs d = testing::scattered_discs(600, 5, 0.5, 0.5);
     NeighbourList list(0.005, 0.0002);
@@ -151,7 +151,7 @@ TEST_CASE("in a dense bed every listed pair is active: leaving out so few would 
     CHECK(list.update(d) == NeighbourList::Update::none);
 }
 
-TEST_CASE("pairs keep their history across a rebuild; new pairs start clean", "[neighbours]") {
+TEST_CASE("pairs keep their history across a rebuild, new pairs start clean", "[neighbours]") {
     Discs d = testing::scattered_discs(800, 11, 0.3, 0.2);
     NeighbourList list(0.001);
     list.update(d, true);
