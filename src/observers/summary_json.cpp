@@ -51,7 +51,6 @@ nlohmann::json summary_json(const Scenario& s, const Engine& engine, const Packi
           {"settle_wall_time_s", timing.settle_wall_time_s},
           {"grow_steps", packing.grow_steps},
           {"settled", packing.settled},
-          {"settled_ke_per_disc_J", packing.settled_ke_per_disc_J},
           {"settle_ke_per_disc_target_J", s.packing.settle_ke_per_disc_J},
           {"ke_per_disc_at_bonding_J", packing.ke_per_disc_at_bonding_J},
           {"surface_top_m", packing.surface_top_m}}},

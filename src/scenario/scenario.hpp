@@ -42,7 +42,7 @@ struct PackingSettings {
     PackingKind kind = PackingKind::lattice;
     std::vector<double> diameters_m;   // one entry per element type
     std::vector<double> masses_kg;     // same length as diameters_m
-    std::vector<double> fractions;     // lattice, rows: number fraction of each type, sums to 1
+    std::vector<double> fractions;     // grown, lattice, rows: number fraction of each type, sums to 1
     std::filesystem::path file;        // file: CSV of x_m, y_m, r_m (absolute after loading)
     double spacing_m = 0.0;            // lattice: centre spacing in a row (0: the largest diameter)
     double fill_height_m = 0.0;        // grown, lattice, rows: height filled above the floor before settling

@@ -37,7 +37,7 @@ void relax_overlaps(ReferenceEngine& engine, const Scenario& s, PackingReport& r
 // Steps with damping to ground until the mean kinetic energy falls below the
 // threshold (checked after a quarter of the allowed time, so that a bed at
 // rest before it starts falling is not mistaken for a settled one). Returns
-// whether it did; report.settled_ke_per_disc_J is the energy it ended at.
+// whether it did.
 bool settle(ReferenceEngine& engine, const Scenario& s, double max_time_s, PackingReport& report,
             Progress& progress) {
     const PackingSettings& p = s.packing;
@@ -50,12 +50,9 @@ bool settle(ReferenceEngine& engine, const Scenario& s, double max_time_s, Packi
         ++report.settle_steps;
         report.settle_time_s += s.run.dt_s;
         progress.update("settle", (k + 1) * s.run.dt_s, max_time_s, report.settle_steps, engine.world());
-        if (k >= min_steps && k % 100 == 0 && kinetic_energy_J(engine.world().discs) / n < p.settle_ke_per_disc_J) {
-            report.settled_ke_per_disc_J = kinetic_energy_J(engine.world().discs) / n;
+        if (k >= min_steps && k % 100 == 0 && kinetic_energy_J(engine.world().discs) / n < p.settle_ke_per_disc_J)
             return true;
-        }
     }
-    report.settled_ke_per_disc_J = kinetic_energy_J(engine.world().discs) / n;
     return false;
 }
 
@@ -122,13 +119,14 @@ PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
     } else {
         report.settled = true;  // nothing asked to settle: the file's bed is taken as it is
     }
-    if (!report.settled)
-        progress.warning("settling reached its time limit before the bed came to rest: " +
-                         number_text(report.settled_ke_per_disc_J) + " J per disc against packing.settle_ke_per_disc_J = " +
-                         number_text(s.packing.settle_ke_per_disc_J) + " J (raise packing.settle_s)");
     const Discs& settled = engine->world().discs;
     report.ke_per_disc_at_bonding_J =
         kinetic_energy_J(settled) / static_cast<double>(std::max<std::size_t>(1, settled.size()));
+    if (!report.settled)
+        progress.warning("settling reached its time limit before the bed came to rest: " +
+                         number_text(report.ke_per_disc_at_bonding_J) +
+                         " J per disc against packing.settle_ke_per_disc_J = " +
+                         number_text(s.packing.settle_ke_per_disc_J) + " J (raise packing.settle_s)");
     report.bonds_installed = engine->install_bonds();
 
     prepared.world = engine->take_world();

@@ -20,9 +20,8 @@ struct PackingReport {
     std::int64_t settle_steps = 0;
     std::int64_t grow_steps = 0;       // a grown bed: steps spent growing the radii
     // Whether the last settling met packing.settle_ke_per_disc_J before its
-    // time limit, and the mean kinetic energy per disc it ended at, J.
+    // time limit; the energy it ended at is the energy at bonding.
     bool settled = false;
-    double settled_ke_per_disc_J = 0;
     double ke_per_disc_at_bonding_J = 0;
     double surface_top_m = 0;          // highest disc top after trimming
     std::size_t bonds_installed = 0;
