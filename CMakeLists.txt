@@ -3,7 +3,7 @@ project(soilbin VERSION 0.1.0 LANGUAGES CXX)
 
 # soilbin: a 2D bonded-disc DEM of a vibrating subsoiler cracking cohesive soil.
 # Layout: bonds/ (the shared contact and bond law), src/ (scenario, packing,
-# engines, simulation, observers, pictures, cli), tests/ (mirrors src/ and bonds/).
+# engines, simulation, observers, pictures, sweep, cli), tests/ (mirrors src/ and bonds/).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -104,6 +104,10 @@ add_library(soilbin_core STATIC
   src/metrics/fabric.cpp
   src/metrics/bed_fabric.cpp
   src/viewer/view_page.cpp
+  src/sweep/sweep_plan.cpp
+  src/sweep/sweep_stats.cpp
+  src/sweep/sweep_tables.cpp
+  src/sweep/run_sweep.cpp
   src/cli/commands.cpp
 )
 # libfccp's header trips a GCC 12 warning about its own strncpy.
@@ -169,7 +173,7 @@ if(SOILBIN_TESTS)
     tests/geometry/convex_polygon_test.cpp
     tests/motion/motion_test.cpp
     tests/packing/packing_test.cpp
-  tests/packing/grown_packing_test.cpp
+    tests/packing/grown_packing_test.cpp
     tests/packing/strip_order_test.cpp
     tests/engines/reference/neighbour_list_test.cpp
     tests/engines/micro_cases_test.cpp
@@ -209,6 +213,9 @@ if(SOILBIN_TESTS)
     tests/teaching/tutorial_pages_test.cpp
     tests/observers/frames_file_test.cpp
     tests/viewer/view_page_test.cpp
+    tests/sweep/sweep_plan_test.cpp
+    tests/sweep/sweep_stats_test.cpp
+    tests/sweep/sweep_command_test.cpp
   )
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)

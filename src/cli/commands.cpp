@@ -1,6 +1,7 @@
 #include "cli/commands.hpp"
 
 #include <cmath>
+#include <optional>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "compare/compare_engines.hpp"
+#include "engines/engine.hpp"
 #include "metrics/metrics_table.hpp"
 #include "metrics/recompute_metrics.hpp"
 #include "observers/frames_file.hpp"
@@ -17,6 +19,7 @@
 #include "scenario/derived.hpp"
 #include "scenario/load_scenario.hpp"
 #include "simulation/run_simulation.hpp"
+#include "sweep/run_sweep.hpp"
 #include "viewer/view_page.hpp"
 
 namespace soilbin {
@@ -37,16 +40,14 @@ struct Arguments {
     std::string montage_out;
     std::vector<std::string> montage_dirs, montage_labels;
     std::string view_out;
+    // sweep
+    std::vector<std::string> vary;
+    int seeds = 1;
+    int jobs = 1;
+    bool yes = false, list = false, collect = false;
+    std::optional<std::size_t> point;
+    std::string command_line;
 };
-
-// The scenario as run, --set overrides applied, for the results' scenario.toml.
-std::string resolved_toml(const std::string& scenario, const std::vector<std::string>& overrides) {
-    std::ostringstream resolved;
-    resolved << "# " << scenario << " as run";
-    for (const std::string& o : overrides) resolved << ", --set " << o;
-    resolved << "\n" << resolved_scenario_table(scenario, overrides) << "\n";
-    return resolved.str();
-}
 
 // Before any work: a run would otherwise find out only after its physics.
 void check_render_options(const pictures::RenderOptions& options) {
@@ -69,7 +70,7 @@ int command_run(const Arguments& a) {
     options.out_dir = a.out_dir.empty() ? std::filesystem::path("results") / s.name : std::filesystem::path(a.out_dir);
     options.threads = a.threads;
     options.show_progress = !a.quiet;
-    options.resolved_scenario_toml = resolved_toml(a.scenario, a.overrides);
+    options.resolved_scenario_toml = resolved_scenario_text(a.scenario, a.overrides);
     const nlohmann::json summary = run_simulation(s, options);
     std::printf("%s: %s engine, %zu elements, %lld steps, %.3f s simulated in %.2f s wall, %.3g particle-steps/s\n",
                 s.name.c_str(), a.engine.c_str(), summary["elements"].get<std::size_t>(),
@@ -143,8 +144,8 @@ int command_compare(const Arguments& a) {
                                         : std::filesystem::path(a.out_dir);
     options.threads = a.threads;
     options.show_progress = !a.quiet;
-    options.reference_scenario_toml = resolved_toml(a.scenario, a.overrides);
-    options.box2d_scenario_toml = resolved_toml(a.scenario, box2d_overrides);
+    options.reference_scenario_toml = resolved_scenario_text(a.scenario, a.overrides);
+    options.box2d_scenario_toml = resolved_scenario_text(a.scenario, box2d_overrides);
     options.pictures = !a.no_pictures;
     const CompareResult result = compare_engines(reference, box2d, options);
     for (const auto& m : result.report["metrics"])
@@ -205,6 +206,59 @@ int command_info(const Arguments& a) {
     return 0;
 }
 
+int command_sweep(const Arguments& a, bool seeds_given) {
+    sweep::PlanRequest request;
+    request.scenario = a.scenario;
+    request.vary = a.vary;
+    request.seeds = a.seeds;
+    request.seeds_given = seeds_given;
+    request.sets = a.overrides;
+    request.allow_large = a.yes;
+    request.only_point = a.point;
+    if (a.list || a.collect) request.only_point = std::size_t{0};  // nothing runs: the points need no check
+    const sweep::Plan plan = sweep::make_plan(request);
+    if (a.list) {
+        for (const sweep::Point& p : plan.points) {
+            std::printf("%zu %s", p.index, p.id.c_str());
+            for (const std::string& o : plan.overrides(p)) std::printf(" --set %s", o.c_str());
+            std::printf("\n");
+        }
+        return 0;
+    }
+    const Scenario base = load_scenario(a.scenario, a.overrides);
+    sweep::SweepOptions options;
+    options.out_dir = a.out_dir.empty() ? std::filesystem::path("results") / (base.name + "-sweep")
+                                        : std::filesystem::path(a.out_dir);
+    options.engine = a.engine;
+    options.jobs = a.jobs;
+    options.threads = a.threads;
+    options.quiet = a.quiet;
+    options.command_line = a.command_line;
+    if (!a.collect) {
+        make_engine(a.engine, base, World{});  // an unknown engine is refused before anything is written
+        sweep::claim_out_dir(plan, options);
+    }
+    if (a.point) {
+        sweep::run_point(plan, *a.point, options);
+        return 0;
+    }
+    if (a.collect) {
+        const sweep::SweepTables tables = sweep::collect_sweep(plan, options);
+        std::printf("sweep: %zu of %zu points done; tables in %s\n", tables.points_done, plan.points.size(),
+                    options.out_dir.string().c_str());
+        return 0;
+    }
+    options.point_command = {"soilbin", "sweep", a.scenario, "--out", options.out_dir.string(), "--engine", a.engine};
+    for (const std::string& v : a.vary) options.point_command.insert(options.point_command.end(), {"--vary", v});
+    for (const std::string& o : a.overrides) options.point_command.insert(options.point_command.end(), {"--set", o});
+    if (seeds_given) options.point_command.insert(options.point_command.end(), {"--seeds", std::to_string(a.seeds)});
+    if (a.yes) options.point_command.push_back("--yes");
+    const std::size_t failed = sweep::run_sweep(plan, options);
+    std::printf("sweep: %zu points, %zu failed; tables in %s (sweep.csv, sweep_summary.csv, sweep.json)\n",
+                plan.points.size(), failed, options.out_dir.string().c_str());
+    return failed == 0 ? 0 : 1;
+}
+
 // What `run` and `compare` both take.
 void add_run_options(CLI::App* command, Arguments& a, const std::string& default_out) {
     command->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
@@ -249,9 +303,20 @@ int soilbin_main(int argc, char** argv) {
     CLI::App* view = app.add_subcommand("view", "write one HTML page that plays a run's frames (run.frames_every_s)");
     view->add_option("results", a.results_dir, "results folder of a run with frames")->required();
     view->add_option("--out", a.view_out, "page to write (default RESULTS/view.html)");
+    CLI::App* sweep = app.add_subcommand("sweep", "run a scenario over a grid of values and seeds; tables with the spread");
+    add_run_options(sweep, a, "results/<scenario name>-sweep");
+    sweep->add_option("--vary", a.vary, "a key and its values: --vary contact.dc=0.001,0.005,0.05 (repeatable)");
+    CLI::Option* seeds = sweep->add_option("--seeds", a.seeds, "seeds per grid point: run.seed = 1..N (default 1)");
+    sweep->add_option("--jobs", a.jobs, "points run at once, each with --threads")->check(CLI::PositiveNumber);
+    sweep->add_option("--engine", a.engine, "reference or box2d");
+    sweep->add_flag("--yes", a.yes, "run a grid of over 10,000 points");
+    sweep->add_flag("--list", a.list, "print the points, one a line (index, id, overrides), and run nothing");
+    sweep->add_option("--point", a.point, "run only the point of this index (for a job array)");
+    sweep->add_flag("--collect", a.collect, "write the tables from the points done so far, and run nothing");
     CLI::App* info = app.add_subcommand("info", "validate a scenario and print its derived quantities");
     info->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
     info->add_option("--set", a.overrides, "override a key: --set run.dt_s=2e-5");
+    for (int k = 0; k < argc; ++k) a.command_line += (k ? " " : "") + std::string(k ? argv[k] : "soilbin");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -264,6 +329,7 @@ int soilbin_main(int argc, char** argv) {
         if (montage->parsed()) return command_montage(a);
         if (metrics->parsed()) return command_metrics(a);
         if (view->parsed()) return command_view(a);
+        if (sweep->parsed()) return command_sweep(a, seeds->count() > 0);
         return command_info(a);
     } catch (const ScenarioError& e) {
         std::cerr << "soilbin: invalid scenario:\n" << e.what() << "\n";

@@ -16,6 +16,13 @@ public:
     CsvText& field(long long value) { return raw(std::to_string(value)); }
     CsvText& field(unsigned long long value) { return raw(std::to_string(value)); }
     CsvText& field(const std::string& text) { return raw(text); }
+    // A text that may hold commas or quotes (a list value such as [0.5,0.5]), quoted as RFC 4180 has it.
+    CsvText& quoted_field(const std::string& text) {
+        if (text.find_first_of(",\"\n") == std::string::npos) return raw(text);
+        std::string q = "\"";
+        for (const char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+        return raw(q + "\"");
+    }
     CsvText& end_row() {
         text_ += '\n';
         first_ = true;

@@ -724,6 +724,14 @@ toml::table resolved_scenario_table(const fs::path& file, const std::vector<std:
     return resolved_scenario_table_from_string(read_text_file(file), file, overrides);
 }
 
+std::string resolved_scenario_text(const std::string& file_as_given, const std::vector<std::string>& overrides) {
+    std::ostringstream resolved;
+    resolved << "# " << file_as_given << " as run";
+    for (const std::string& o : overrides) resolved << ", --set " << o;
+    resolved << "\n" << resolved_scenario_table(file_as_given, overrides) << "\n";
+    return resolved.str();
+}
+
 toml::table resolved_scenario_table_from_string(std::string_view toml_text, const fs::path& pretend_path,
                                                 const std::vector<std::string>& overrides) {
     toml::table table = prepare(toml_text, pretend_path, overrides).first;

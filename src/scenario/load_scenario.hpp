@@ -36,6 +36,9 @@ Scenario load_scenario_from_string(std::string_view toml_text, const std::filesy
 // (call load_scenario for that). Throws ScenarioError on a parse error or a
 // bad override.
 toml::table resolved_scenario_table(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+// The text of a run's scenario.toml: a comment naming the file and the
+// overrides as given, then resolved_scenario_table.
+std::string resolved_scenario_text(const std::string& file_as_given, const std::vector<std::string>& overrides);
 toml::table resolved_scenario_table_from_string(std::string_view toml_text, const std::filesystem::path& pretend_path,
                                                 const std::vector<std::string>& overrides = {});
 

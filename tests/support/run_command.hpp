@@ -14,9 +14,10 @@ struct CommandResult {
     std::string output;  // stdout and stderr together
 };
 
-inline CommandResult run_soilbin(const std::string& arguments) {
+// `prefix` goes before the binary: a command that runs it (e.g. timeout).
+inline CommandResult run_soilbin(const std::string& arguments, const std::string& prefix = "") {
     const std::string command =
-        std::string("cd ") + SOILBIN_SOURCE_DIR + " && " + SOILBIN_BINARY + " " + arguments + " 2>&1";
+        std::string("cd ") + SOILBIN_SOURCE_DIR + " && " + prefix + SOILBIN_BINARY + " " + arguments + " 2>&1";
     CommandResult result;
     FILE* pipe = popen(command.c_str(), "r");
     std::array<char, 4096> buffer{};

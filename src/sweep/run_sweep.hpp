@@ -1,0 +1,47 @@
+#pragma once
+// Running a sweep's points and collecting their tables, in one results
+// folder:
+//   sweep_plan.json        what sweep this folder holds (a different one is refused)
+//   points/<id>/           each point's ordinary run folder, complete
+//   points/<id>.partial/   a point being run (a complete one is renamed into place)
+//   logs/<id>.log          what the point's run printed
+//   sweep.csv, sweep_summary.csv, sweep.json   the tables (sweep_tables.hpp)
+// A point whose folder holds a summary.json is done and not run again, so a
+// sweep killed at any moment finishes with the same command.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sweep/sweep_plan.hpp"
+#include "sweep/sweep_tables.hpp"
+
+namespace soilbin::sweep {
+
+struct SweepOptions {
+    std::filesystem::path out_dir;
+    std::string engine = "reference";
+    int jobs = 1;     // points run at once, each in a process of its own
+    int threads = 1;  // per point
+    bool quiet = false;
+    std::string command_line;                 // for sweep.json
+    std::vector<std::string> point_command;   // argv of this sweep for one point: `--point I` is appended
+};
+
+// Checks the folder holds this sweep or none, and claims it (sweep_plan.json).
+// Throws std::invalid_argument where it holds another sweep or something else.
+void claim_out_dir(const Plan& plan, const SweepOptions& options);
+
+// Runs point `index` in this process into points/<id>/; a point already
+// done is left as it is. Returns false where it was already done.
+bool run_point(const Plan& plan, std::size_t index, const SweepOptions& options);
+
+// Runs every point not yet done, `jobs` at a time (each point a child
+// `point_command --point I`), printing progress; then collects. Returns the
+// number of points that failed (their logs are named on stderr).
+std::size_t run_sweep(const Plan& plan, const SweepOptions& options);
+
+// The tables of the points done so far, written into the folder.
+SweepTables collect_sweep(const Plan& plan, const SweepOptions& options);
+
+}  // namespace soilbin::sweep
