@@ -6,12 +6,13 @@
 
 namespace soilbin::bonds {
 
-std::int32_t BondTable::install(std::int32_t i, std::int32_t j) {
+std::int32_t BondTable::install(std::int32_t i, std::int32_t j, double shear_spring_N) {
     if (i >= j) throw std::logic_error("BondTable::install expects i < j");
     i_.push_back(i);
     j_.push_back(j);
     mode_.push_back(FailureMode::none);
     failure_time_s_.push_back(NAN);
+    shear_spring_N_.push_back(shear_spring_N);
     return static_cast<std::int32_t>(i_.size() - 1);
 }
 

@@ -150,6 +150,32 @@ TEST_CASE("an unbonded pair slides at the friction limit of eq. 10", "[micro][fr
     CHECK(w.bonds.size() == 0);
 }
 
+TEST_CASE("a bond installed on a sheared contact keeps its friction spring, handed to either engine",
+          "[micro][friction][handover]") {
+    const std::string name = GENERATE("reference", "box2d");
+    const Scenario s = testing::paper_soil_scenario();
+    const double overlap = 1e-5, vt = 0.01;  // the spring limit is 9 N tan(50.9 deg) = 11.07 N
+    World w;
+    testing::add_small_disc(w, {0.0, -0.5 * s.bin.depth_m});
+    testing::add_small_disc(w, {2 * r - overlap, -0.5 * s.bin.depth_m});
+    w.discs.prescribed = {1, 1};
+    spin_both(vt)(w);
+    reference::ReferenceEngine installer(s, std::move(w));
+    const int steps = 100;
+    for (int k = 0; k < steps; ++k) installer.step();
+    const double es_N = steps * 9e4 * vt * dt;  // eq. 4: 100 * 0.036 N, still sticking
+    REQUIRE(installer.install_bonds() == 1);
+    CHECK(installer.world().bonds.shear_spring_N(0) == Approx(es_N).epsilon(1e-9));
+    World bonded = installer.take_world();
+    CHECK(bonded.bonds.shear_spring_N(0) == Approx(es_N).epsilon(1e-9));
+    bonded.discs.w_rad_per_s = {0.0, 0.0};  // no more slip: the spring alone acts, no dashpot
+    auto engine = make_engine(name, s, std::move(bonded));
+    engine->step();
+    CHECK(engine->world().bonds.intact_count() == 1);
+    CHECK(engine->world().discs.torque_Nm[0] / r == Approx(es_N).epsilon(tolerance(name)));
+    CHECK(engine->world().discs.torque_Nm[1] / r == Approx(es_N).epsilon(tolerance(name)));
+}
+
 namespace {
 // Drops a 7 mm disc onto the floor at v0 without gravity and returns its
 // speed once it has left the floor again.

@@ -119,7 +119,8 @@ TEST_CASE("renumbering a bonded bed changes only the last bits of a run", "[pack
     for (std::size_t b = 0; b < bed.bonds.size(); ++b) {
         const std::int32_t i = now[static_cast<std::size_t>(bed.bonds.first(static_cast<std::int32_t>(b)))];
         const std::int32_t j = now[static_cast<std::size_t>(bed.bonds.second(static_cast<std::int32_t>(b)))];
-        shuffled.bonds.install(std::min(i, j), std::max(i, j));
+        // e_s is the same seen from either disc (the tangent and the slip both turn over).
+        shuffled.bonds.install(std::min(i, j), std::max(i, j), bed.bonds.shear_spring_N(static_cast<std::int32_t>(b)));
     }
 
     reference::ReferenceEngine a(s, bed), b(s, shuffled);

@@ -4,6 +4,7 @@
 // away from the tools stays intact (section 3.1).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -116,8 +117,10 @@ TEST_CASE("the centre chisel and the three-tool arrangement run end to end", "[p
 }
 
 TEST_CASE("the paper's bed at rest: with the shanks held still for 0.3 s no bond breaks", "[paper][slow]") {
-    // The bed is bonded where it settled, with its velocities zeroed and its
-    // tangential springs started from zero; neither may crack it by itself.
+    // The bed is bonded where it settled, its velocities zeroed and each bond
+    // keeping the friction spring its contact held: it neither cracks nor
+    // rings. (Bonds whose springs start from zero take the contacts' load up
+    // afresh, and the bed's kinetic energy rises to 0.005-0.03 J.)
     const fs::path out = fs::temp_directory_path() / "soilbin-paper-at-rest";
     const auto s = run_paper("two-curved-shanks",
                              {"run.duration_s=0.3", "run.frames_every_s=0", "tools[0].motion.kind=static",
@@ -125,4 +128,10 @@ TEST_CASE("the paper's bed at rest: with the shanks held still for 0.3 s no bond
                              out);
     CHECK(s["bonds_initial"].get<int>() > 15000);
     CHECK(s["bonds_intact"] == s["bonds_initial"]);
+    io::CSVReader<2> series((out / "timeseries.csv").string());
+    series.read_header(io::ignore_extra_column, "time_s", "kinetic_energy_J");
+    double t_s, ke_J, worst_ke_J = 0.0;
+    while (series.read_row(t_s, ke_J))
+        if (t_s > 0.01) worst_ke_J = std::max(worst_ke_J, ke_J);
+    CHECK(worst_ke_J < 2e-3);  // J, over 12,000 discs: the energy the bed settled with
 }

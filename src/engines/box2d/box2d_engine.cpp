@@ -55,7 +55,9 @@ Box2dEngine::Box2dEngine(const Scenario& scenario, World world, const UnitScale&
         bonds_of_disc_[world_.bonds.first(b)].push_back(static_cast<std::int32_t>(b));
         bonds_of_disc_[world_.bonds.second(b)].push_back(static_cast<std::int32_t>(b));
     }
-    bond_history_.assign(world_.bonds.size(), History{});
+    bond_history_.resize(world_.bonds.size());
+    for (std::size_t b = 0; b < world_.bonds.size(); ++b)  // each bond's spring as handed over (bond_table.hpp)
+        bond_history_[b] = History{world_.bonds.shear_spring_N(static_cast<std::int32_t>(b)), world_.step};
     bond_evaluated_step_.assign(world_.bonds.size(), -1);
     wall_history_.assign(kWallCount, std::vector<History>(n));
     tool_history_.assign(world_.tools.size(), std::vector<History>(n));

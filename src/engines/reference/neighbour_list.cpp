@@ -82,7 +82,10 @@ void NeighbourList::link_bonds(const Discs& discs, const bonds::BondTable& table
     for (const std::int32_t b : by_pair) {
         const std::int32_t i = table.first(b), j = table.second(b);
         while (p < pairs_.size() && (pairs_[p].i < i || (pairs_[p].i == i && pairs_[p].j < j))) ++p;
-        if (p < pairs_.size() && pairs_[p].i == i && pairs_[p].j == j) pairs_[p].bond = static_cast<std::int32_t>(b);
+        if (p < pairs_.size() && pairs_[p].i == i && pairs_[p].j == j) {
+            pairs_[p].bond = static_cast<std::int32_t>(b);
+            es_N_[p] = table.shear_spring_N(b);  // the spring the bond was handed over with
+        }
     }
     flag_pairs(discs, BondState(&table));
     choose_active(discs, true);

@@ -59,8 +59,8 @@ public:
     Update update(const Discs& discs, bool force = false, double worst_move_sq_m2 = -1.0,
                   const bonds::BondTable* bonds = nullptr);
     // Gives each listed pair (i, j) that the table joins its bond (i < j, in
-    // any order in the table), then refreshes (after a rebuild, where the
-    // list is not of these discs).
+    // any order in the table) and the bond's handed-over spring, then
+    // refreshes (after a rebuild, where the list is not of these discs).
     void link_bonds(const Discs& discs, const bonds::BondTable& bonds);
     // Where the discs were at the last refresh (every rebuild refreshes), m.
     const double* x_at_refresh() const { return x_at_refresh_.data(); }

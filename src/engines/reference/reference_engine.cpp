@@ -382,13 +382,23 @@ std::size_t ReferenceEngine::install_bonds(double min_overlap_m) {
         if (pair.bond >= 0) continue;
         const double dist = length(d.position(pair.j) - d.position(pair.i));
         if (d.r_m[pair.i] + d.r_m[pair.j] - dist > min_overlap_m) {
-            pair.bond = world_.bonds.install(pair.i, pair.j);
-            list_.springs_N()[p] = 0.0;  // a new bond starts unstressed in shear
+            // The bond holds the friction the settled contact held: a bed
+            // bonded at rest stays at rest (a spring started at zero lets go).
+            pair.bond = world_.bonds.install(pair.i, pair.j, list_.springs_N()[p]);
             list_.intact()[p] = 1;
             ++installed;
         }
     }
     return installed;
+}
+
+World ReferenceEngine::take_world() {
+    bonds::BondTable& table = world_.bonds;
+    // A bond missing from the active pairs has separated: its spring is zero.
+    for (std::size_t b = 0; b < table.size(); ++b) table.set_shear_spring_N(static_cast<std::int32_t>(b), 0.0);
+    for (std::size_t p = 0; p < list_.pairs().size(); ++p)
+        if (const std::int32_t bond = list_.pairs()[p].bond; bond >= 0) table.set_shear_spring_N(bond, list_.springs_N()[p]);
+    return std::move(world_);
 }
 
 double ReferenceEngine::max_overlap_m() {

@@ -56,12 +56,14 @@ public:
 
     // The special cycle (section 2.3): joins every pair that overlaps by more
     // than `min_overlap_m` (>= 0: such pairs touch, so they are all active
-    // pairs); returns the number of bonds installed.
+    // pairs), each bond keeping the friction spring its contact held;
+    // returns the number of bonds installed.
     std::size_t install_bonds(double min_overlap_m = 0.0);
     // Largest disc-disc overlap right now, m.
     double max_overlap_m();
-    // Hands the world over (the engine must not be stepped afterwards).
-    World take_world() { return std::move(world_); }
+    // Hands the world over, with each bond's tangential spring written back
+    // into its table (the engine must not be stepped afterwards).
+    World take_world();
 
 private:
     // A disc's contact with a tool this step, summed into the tool's load in disc order.

@@ -56,8 +56,11 @@ public:
           wall_es_(kWallCount, std::vector<double>(n_, 0.0)),
           tool_es_(w_.tools.size(), std::vector<double>(n_, 0.0)),
           soil_(soil_law(s)), wall_(rigid_law(s, s.bin.wall_friction_deg)), tool_law_(tool_laws(s, w_.tools)) {
-        for (std::size_t b = 0; b < w_.bonds.size(); ++b)
-            bond_of_[w_.bonds.first(b) * n_ + w_.bonds.second(b)] = static_cast<std::int32_t>(b);
+        for (std::size_t b = 0; b < w_.bonds.size(); ++b) {
+            const std::size_t pair = w_.bonds.first(b) * n_ + w_.bonds.second(b);
+            bond_of_[pair] = static_cast<std::int32_t>(b);
+            pair_es_[pair] = w_.bonds.shear_spring_N(static_cast<std::int32_t>(b));  // the spring it was bonded with
+        }
         start_tool_velocities(w_, s.run.dt_s);
     }
 
