@@ -68,6 +68,7 @@ add_library(soilbin_core STATIC
   src/engines/common/disc_loads.cpp
   src/simulation/grow_bed.cpp
   src/simulation/prepare_packing.cpp
+  src/simulation/shared_bed.cpp
   src/simulation/run_simulation.cpp
   src/observers/atomic_file.cpp
   src/observers/summary_json.cpp
@@ -107,6 +108,7 @@ add_library(soilbin_core STATIC
   src/sweep/sweep_plan.cpp
   src/sweep/sweep_stats.cpp
   src/sweep/sweep_tables.cpp
+  src/sweep/sweep_pictures.cpp
   src/sweep/run_sweep.cpp
   src/cli/commands.cpp
 )
@@ -213,6 +215,7 @@ if(SOILBIN_TESTS)
     tests/teaching/tutorial_pages_test.cpp
     tests/observers/frames_file_test.cpp
     tests/viewer/view_page_test.cpp
+    tests/simulation/shared_bed_test.cpp
     tests/sweep/sweep_plan_test.cpp
     tests/sweep/sweep_stats_test.cpp
     tests/sweep/sweep_command_test.cpp

@@ -233,11 +233,10 @@ int command_sweep(const Arguments& a, bool seeds_given) {
     options.jobs = a.jobs;
     options.threads = a.threads;
     options.quiet = a.quiet;
+    options.pictures = !a.no_pictures;
     options.command_line = a.command_line;
-    if (!a.collect) {
-        make_engine(a.engine, base, World{});  // an unknown engine is refused before anything is written
-        sweep::claim_out_dir(plan, options);
-    }
+    make_engine(a.engine, base, World{});  // an unknown engine is refused before anything is written
+    sweep::claim_out_dir(plan, options, a.collect);
     if (a.point) {
         sweep::run_point(plan, *a.point, options);
         return 0;
@@ -254,7 +253,8 @@ int command_sweep(const Arguments& a, bool seeds_given) {
     if (seeds_given) options.point_command.insert(options.point_command.end(), {"--seeds", std::to_string(a.seeds)});
     if (a.yes) options.point_command.push_back("--yes");
     const std::size_t failed = sweep::run_sweep(plan, options);
-    std::printf("sweep: %zu points, %zu failed; tables in %s (sweep.csv, sweep_summary.csv, sweep.json)\n",
+    std::printf("sweep: %zu points, %zu failed; tables in %s (sweep.csv, sweep_summary.csv, sweep.json, plots/, "
+                "montage.png)\n",
                 plan.points.size(), failed, options.out_dir.string().c_str());
     return failed == 0 ? 0 : 1;
 }
@@ -310,6 +310,7 @@ int soilbin_main(int argc, char** argv) {
     sweep->add_option("--jobs", a.jobs, "points run at once, each with --threads")->check(CLI::PositiveNumber);
     sweep->add_option("--engine", a.engine, "reference or box2d");
     sweep->add_flag("--yes", a.yes, "run a grid of over 10,000 points");
+    sweep->add_flag("--no-pictures", a.no_pictures, "write the tables only: no plots/, no montage.png");
     sweep->add_flag("--list", a.list, "print the points, one a line (index, id, overrides), and run nothing");
     sweep->add_option("--point", a.point, "run only the point of this index (for a job array)");
     sweep->add_flag("--collect", a.collect, "write the tables from the points done so far, and run nothing");

@@ -17,8 +17,11 @@
 #include "observers/timeseries_csv.hpp"
 #include "scenario/derived.hpp"
 #include "simulation/prepare_packing.hpp"
+#include "simulation/shared_bed.hpp"
 
 namespace soilbin {
+
+namespace fs = std::filesystem;
 
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -33,8 +36,20 @@ nlohmann::json run_simulation(const Scenario& s, const RunOptions& options) {
     make_engine(options.engine, s, World{});
 
     const auto settle_start = std::chrono::steady_clock::now();
-    PreparedPacking prepared = prepare_packing(s, progress);
-    const double settle_wall_time_s = seconds_since(settle_start);
+    PreparedPacking prepared;
+    double settle_wall_time_s = 0.0;
+    const fs::path& shared = options.shared_bed_file;
+    if (!shared.empty() && fs::exists(shared)) {
+        SharedBed bed = read_shared_bed(shared, options.bed_key, s);
+        prepared = std::move(bed.prepared);
+        settle_wall_time_s = bed.settle_wall_time_s;  // the bed's own, so the summary is the run's as if alone
+        progress.message("packing: the shared bed " + shared.string() + ", " + std::to_string(prepared.world.discs.size()) +
+                         " discs, " + std::to_string(prepared.report.bonds_installed) + " bonds");
+    } else {
+        prepared = prepare_packing(s, progress);
+        settle_wall_time_s = seconds_since(settle_start);
+        if (!shared.empty()) write_shared_bed(shared, options.bed_key, prepared, settle_wall_time_s);
+    }
     const PackingReport report = prepared.report;
     EngineRun run = run_prepared(s, make_engine(options.engine, s, std::move(prepared.world)), report,
                                  settle_wall_time_s, options, progress);

@@ -11,12 +11,15 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "observers/atomic_file.hpp"
 #include "scenario/load_scenario.hpp"
 #include "simulation/run_simulation.hpp"
+#include "simulation/shared_bed.hpp"
+#include "sweep/sweep_pictures.hpp"
 
 namespace soilbin::sweep {
 
@@ -26,6 +29,10 @@ namespace {
 
 fs::path point_dir(const SweepOptions& o, const Point& p) { return o.out_dir / "points" / p.id; }
 fs::path log_file(const SweepOptions& o, const Point& p) { return o.out_dir / "logs" / (p.id + ".log"); }
+
+// The settled bed a point starts from, shared by every point with its bed key (simulation/shared_bed.hpp).
+std::string point_bed_key(const Plan& plan, const Point& p) { return bed_key(plan.request.scenario, plan.overrides(p)); }
+fs::path bed_file(const SweepOptions& o, const std::string& key) { return o.out_dir / "beds" / (key + ".bed"); }
 
 std::optional<nlohmann::json> read_json(const fs::path& file) {
     std::ifstream in(file);
@@ -82,7 +89,7 @@ pid_t start_child(const std::vector<std::string>& argv, const fs::path& log) {
 
 }  // namespace
 
-void claim_out_dir(const Plan& plan, const SweepOptions& options) {
+void claim_out_dir(const Plan& plan, const SweepOptions& options, bool must_hold_it) {
     const fs::path record_file = options.out_dir / "sweep_plan.json";
     const nlohmann::json record = plan_record(plan, options);
     if (fs::exists(record_file)) {
@@ -93,6 +100,8 @@ void claim_out_dir(const Plan& plan, const SweepOptions& options) {
                                         "delete it to start again");
         return;
     }
+    if (must_hold_it)
+        throw std::invalid_argument("--out " + options.out_dir.string() + " holds no sweep (no sweep_plan.json)");
     if (fs::exists(options.out_dir) && !fs::is_empty(options.out_dir))
         throw std::invalid_argument("--out " + options.out_dir.string() +
                                     " is not empty and holds no sweep: choose another folder");
@@ -118,6 +127,8 @@ bool run_point(const Plan& plan, std::size_t index, const SweepOptions& options)
     run.threads = options.threads;
     run.show_progress = !options.quiet;
     run.resolved_scenario_toml = resolved_scenario_text(scenario, overrides);
+    run.bed_key = point_bed_key(plan, p);
+    run.shared_bed_file = bed_file(options, run.bed_key);
     run_simulation(load_scenario(scenario, overrides), run);
     fs::rename(partial, done);
     return true;
@@ -130,6 +141,10 @@ SweepTables collect_sweep(const Plan& plan, const SweepOptions& options) {
     write_file_atomically(options.out_dir / "sweep.csv", tables.runs_csv);
     write_file_atomically(options.out_dir / "sweep_summary.csv", tables.summary_csv);
     write_file_atomically(options.out_dir / "sweep.json", tables.json.dump(2) + "\n");
+    if (options.pictures) {
+        write_sweep_plots(plan, tables.json, options.out_dir);
+        write_sweep_montage(plan, options.out_dir);
+    }
     return tables;
 }
 
@@ -145,22 +160,42 @@ std::size_t run_sweep(const Plan& plan, const SweepOptions& options) {
                      plan.points.size(), plan.grid_points, plan.axes.back().values.size(), already, to_run.size(),
                      options.jobs);
     const auto start = std::chrono::steady_clock::now();
-    std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
+    struct Running {
+        std::size_t index;
+        std::chrono::steady_clock::time_point began;
+        std::string making_bed;  // the bed key this point settles for the others, if any
+    };
+    std::map<pid_t, Running> running;
     std::vector<std::size_t> failed;
-    std::size_t next = 0, finished = 0;
-    while (next < to_run.size() || !running.empty()) {
-        while (next < to_run.size() && running.size() < static_cast<std::size_t>(options.jobs)) {
-            const Point& p = plan.points[to_run[next++]];
+    std::set<std::string> beds_being_made;
+    std::vector<std::string> keys(plan.points.size());
+    for (const std::size_t index : to_run) keys[index] = point_bed_key(plan, plan.points[index]);
+    std::size_t finished = 0;
+    while (!to_run.empty() || !running.empty()) {
+        // In order, the points whose bed is made or not being made: a point
+        // never settles a bed another is settling, it waits for it.
+        for (auto it = to_run.begin(); it != to_run.end() && running.size() < static_cast<std::size_t>(options.jobs);) {
+            const std::string& key = keys[*it];
+            if (beds_being_made.count(key)) {
+                ++it;
+                continue;
+            }
+            const Point& p = plan.points[*it];
+            const bool makes_bed = !fs::exists(bed_file(options, key));
+            if (makes_bed) beds_being_made.insert(key);
             std::vector<std::string> argv = options.point_command;
             argv.insert(argv.end(), {"--point", std::to_string(p.index), "--threads", std::to_string(options.threads)});
-            running[start_child(argv, log_file(options, p))] = {p.index, std::chrono::steady_clock::now()};
+            running[start_child(argv, log_file(options, p))] = {p.index, std::chrono::steady_clock::now(),
+                                                                makes_bed ? key : std::string()};
+            it = to_run.erase(it);
         }
         int status = 0;
         const pid_t pid = waitpid(-1, &status, 0);
         if (pid < 0) throw std::runtime_error("sweep: lost track of the points' processes");
         const auto it = running.find(pid);
         if (it == running.end()) continue;
-        const auto [index, began] = it->second;
+        const auto [index, began, made_bed] = it->second;
+        beds_being_made.erase(made_bed);
         running.erase(it);
         ++finished;
         const Point& p = plan.points[index];
@@ -168,9 +203,10 @@ std::size_t run_sweep(const Plan& plan, const SweepOptions& options) {
         if (!ok) failed.push_back(index);
         if (!options.quiet) {
             const double elapsed_s = seconds_since(start);
-            const double left_s = elapsed_s / static_cast<double>(finished) * static_cast<double>(to_run.size() - finished);
+            const std::size_t left = to_run.size() + running.size();
+            const double left_s = elapsed_s / static_cast<double>(finished) * static_cast<double>(left);
             std::fprintf(stderr, "sweep: %zu/%zu %s point %s (%s) in %.0f s; about %.0f s left\n", finished,
-                         to_run.size(), ok ? "done:" : "FAILED:", p.id.c_str(), settings_text(p).c_str(),
+                         finished + left, ok ? "done:" : "FAILED:", p.id.c_str(), settings_text(p).c_str(),
                          seconds_since(began), left_s);
         }
     }

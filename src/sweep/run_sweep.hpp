@@ -5,7 +5,9 @@
 //   points/<id>/           each point's ordinary run folder, complete
 //   points/<id>.partial/   a point being run (a complete one is renamed into place)
 //   logs/<id>.log          what the point's run printed
+//   beds/<key>.bed         the settled beds the points share (simulation/shared_bed.hpp)
 //   sweep.csv, sweep_summary.csv, sweep.json   the tables (sweep_tables.hpp)
+//   plots/, montage.png    what to look at (sweep_pictures.hpp)
 // A point whose folder holds a summary.json is done and not run again, so a
 // sweep killed at any moment finishes with the same command.
 #include <cstddef>
@@ -24,13 +26,15 @@ struct SweepOptions {
     int jobs = 1;     // points run at once, each in a process of its own
     int threads = 1;  // per point
     bool quiet = false;
+    bool pictures = true;  // plots/ and montage.png (sweep_pictures.hpp) with the tables
     std::string command_line;                 // for sweep.json
     std::vector<std::string> point_command;   // argv of this sweep for one point: `--point I` is appended
 };
 
 // Checks the folder holds this sweep or none, and claims it (sweep_plan.json).
-// Throws std::invalid_argument where it holds another sweep or something else.
-void claim_out_dir(const Plan& plan, const SweepOptions& options);
+// Throws std::invalid_argument where it holds another sweep or something else
+// (or, where `must_hold_it`, where it holds no sweep: nothing to collect).
+void claim_out_dir(const Plan& plan, const SweepOptions& options, bool must_hold_it = false);
 
 // Runs point `index` in this process into points/<id>/; a point already
 // done is left as it is. Returns false where it was already done.
@@ -41,7 +45,7 @@ bool run_point(const Plan& plan, std::size_t index, const SweepOptions& options)
 // number of points that failed (their logs are named on stderr).
 std::size_t run_sweep(const Plan& plan, const SweepOptions& options);
 
-// The tables of the points done so far, written into the folder.
+// The tables of the points done so far, and their plots and montage, written into the folder.
 SweepTables collect_sweep(const Plan& plan, const SweepOptions& options);
 
 }  // namespace soilbin::sweep

@@ -49,6 +49,11 @@ TEST_CASE("a sweep's points are the runs `soilbin run` makes, whatever the jobs"
     CHECK(std::count(runs.begin(), runs.end(), '\n') == 7);
     CHECK(std::count(summary.begin(), summary.end(), '\n') == 4);
     CHECK_THAT(summary, Catch::Contains("bonds_broken.tensile.mean"));
+    // What to look at: each headline metric against d_c, per tool where it is a tool's; a panel a d_c.
+    CHECK(fs::exists(out / "plots" / "bonds_broken.tensile_vs_contact.dc.png"));
+    CHECK(fs::exists(out / "plots" / "metrics.failure_zones.area_m2_vs_contact.dc.png"));
+    CHECK(fs::exists(out / "plots" / "tools.work_on_soil_J_vs_contact.dc.png"));
+    CHECK(fs::exists(out / "montage.png"));
 
     const fs::path own = scratch / "own-run";
     fs::remove_all(own);
@@ -60,6 +65,9 @@ TEST_CASE("a sweep's points are the runs `soilbin run` makes, whatever the jobs"
                              "scenario.toml"})
         CHECK(read_text((point / file).string()) == read_text((own / file).string()));
     CHECK(physics_of(point / "summary.json") == physics_of(own / "summary.json"));
+    // ... though it started from the bed point 1 settled (same seed, another d_c): one bed a seed.
+    CHECK_THAT(read_text((out / "logs" / "5_contact.dc=0.05_run.seed=2.log").string()), Catch::Contains("the shared bed"));
+    CHECK(std::distance(fs::directory_iterator(out / "beds"), fs::directory_iterator()) == 2);
 
     // Run again: every point is done, nothing runs, the same tables.
     const fs::path copy = scratch / "jobs2-tables";
@@ -119,6 +127,7 @@ TEST_CASE("a batch scheduler lists the points, runs them one by one and collects
     fs::remove_all(out);
     const std::string args = "sweep scenarios/tests/small-bin.toml --set run.duration_s=0.01 --vary contact.dc=0.003,0.01 "
                              "--out " + out.string();
+    CHECK_THAT(run_soilbin(args + " --collect").output, Catch::Contains("holds no sweep"));
     const auto list = run_soilbin(args + " --list");
     CHECK(list.exit_code == 0);
     CHECK_THAT(list.output, Catch::Contains("1 1_contact.dc=0.01_run.seed=1 --set run.duration_s=0.01 --set contact.dc=0.01 "
