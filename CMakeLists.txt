@@ -109,6 +109,7 @@ add_library(soilbin_core STATIC
   src/sweep/sweep_stats.cpp
   src/sweep/sweep_tables.cpp
   src/sweep/sweep_pictures.cpp
+  src/sweep/point_queue.cpp
   src/sweep/run_sweep.cpp
   src/cli/commands.cpp
 )
@@ -147,6 +148,19 @@ target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJE
                            ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(soilbin_core PUBLIC box2d::box2d tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
                       CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::CAIRO PkgConfig::PNG Eigen3::Eigen)
+
+# `mpirun -n K soilbin sweep` (docs/sweeps.md): with MPI where CMake finds it
+# (Debian's libopenmpi-dev, which `make deps` installs); without, the sweep
+# runs on one machine and refuses mpirun, saying why.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_sources(soilbin_core PRIVATE src/sweep/mpi_sweep.cpp)
+  target_link_libraries(soilbin_core PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(soilbin_core PUBLIC SOILBIN_HAVE_MPI)
+  message(STATUS "soilbin sweep: MPI ${MPI_CXX_VERSION} found, mpirun deals the points")
+else()
+  message(STATUS "soilbin sweep: MPI not found, so no mpirun (install libopenmpi-dev to have it)")
+endif()
 
 add_executable(soilbin src/cli/main.cpp)
 target_link_libraries(soilbin PRIVATE soilbin_core)
@@ -220,6 +234,9 @@ if(SOILBIN_TESTS)
     tests/sweep/sweep_stats_test.cpp
     tests/sweep/sweep_command_test.cpp
   )
+  if(MPI_CXX_FOUND)
+    target_sources(soilbin_tests PRIVATE tests/sweep/sweep_mpi_test.cpp)
+  endif()
   target_include_directories(soilbin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(soilbin_tests PRIVATE soilbin_core Catch2::Catch2)
   target_compile_definitions(soilbin_tests PRIVATE

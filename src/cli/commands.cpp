@@ -19,6 +19,7 @@
 #include "scenario/derived.hpp"
 #include "scenario/load_scenario.hpp"
 #include "simulation/run_simulation.hpp"
+#include "sweep/mpi_sweep.hpp"
 #include "sweep/run_sweep.hpp"
 #include "viewer/view_page.hpp"
 
@@ -236,6 +237,20 @@ int command_sweep(const Arguments& a, bool seeds_given) {
     options.pictures = !a.no_pictures;
     options.command_line = a.command_line;
     make_engine(a.engine, base, World{});  // an unknown engine is refused before anything is written
+    if (sweep::launched_by_mpirun() && !a.point && !a.collect) {
+#ifdef SOILBIN_HAVE_MPI
+        bool rank_0 = false;
+        const std::size_t failed = sweep::run_sweep_mpi(plan, options, rank_0);
+        if (rank_0)
+            std::printf("sweep: %zu points, %zu failed; tables in %s\n", plan.points.size(), failed,
+                        options.out_dir.string().c_str());
+        return failed == 0 ? 0 : 1;
+#else
+        throw std::invalid_argument(
+            "this soilbin was built without MPI (Debian's libopenmpi-dev): run the sweep with --jobs, or each --point "
+            "under a scheduler and then --collect");
+#endif
+    }
     sweep::claim_out_dir(plan, options, a.collect);
     if (a.point) {
         sweep::run_point(plan, *a.point, options);

@@ -20,6 +20,11 @@ const std::vector<std::string> kAfterBondingKeys = {
     "contact.cohesion_N", "contact.dc",       "run.duration_s",     "run.output_every_s",
     "run.snapshots_s", "run.frames_every_s",  "compare",            "box2d"};
 
+// The report in the bed's header, every field by its name.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PackingReport, initial_discs, trimmed_discs, carved_discs, initial_max_overlap_m,
+                                   relax_steps, settle_time_s, settle_steps, grow_steps, settled,
+                                   ke_per_disc_at_bonding_J, surface_top_m, bonds_installed)
+
 namespace {
 
 constexpr char kMagic[8] = {'S', 'O', 'I', 'L', 'B', 'E', 'D', '1'};
@@ -95,12 +100,7 @@ void write_shared_bed(const fs::path& file, const std::string& key, const Prepar
         {"settle_wall_time_s", settle_wall_time_s},
         {"touching_pairs", w.touching_pairs},
         {"tool_contacts", w.tool_contacts},
-        {"report",
-         {{"initial_discs", r.initial_discs}, {"trimmed_discs", r.trimmed_discs}, {"carved_discs", r.carved_discs},
-          {"initial_max_overlap_m", r.initial_max_overlap_m}, {"relax_steps", r.relax_steps},
-          {"settle_time_s", r.settle_time_s}, {"settle_steps", r.settle_steps}, {"grow_steps", r.grow_steps},
-          {"settled", r.settled}, {"ke_per_disc_at_bonding_J", r.ke_per_disc_at_bonding_J},
-          {"surface_top_m", r.surface_top_m}, {"bonds_installed", r.bonds_installed}}}};
+        {"report", r}};
     const std::string header_text = header.dump();
     std::string out(kMagic, sizeof kMagic);
     const std::uint64_t header_bytes = header_text.size();
@@ -135,20 +135,7 @@ SharedBed read_shared_bed(const fs::path& file, const std::string& key, const Sc
         throw std::runtime_error(file.string() + ": a bed of another scenario (key " + header.at("key").get<std::string>() +
                                  ", this run's " + key + ")");
     SharedBed bed;
-    const nlohmann::json& r = header.at("report");
-    PackingReport& report = bed.prepared.report;
-    report.initial_discs = r.at("initial_discs");
-    report.trimmed_discs = r.at("trimmed_discs");
-    report.carved_discs = r.at("carved_discs");
-    report.initial_max_overlap_m = r.at("initial_max_overlap_m");
-    report.relax_steps = r.at("relax_steps");
-    report.settle_time_s = r.at("settle_time_s");
-    report.settle_steps = r.at("settle_steps");
-    report.grow_steps = r.at("grow_steps");
-    report.settled = r.at("settled");
-    report.ke_per_disc_at_bonding_J = r.at("ke_per_disc_at_bonding_J");
-    report.surface_top_m = r.at("surface_top_m");
-    report.bonds_installed = r.at("bonds_installed");
+    bed.prepared.report = header.at("report").get<PackingReport>();
     bed.settle_wall_time_s = header.at("settle_wall_time_s");
 
     Reader in(bytes, header_at + header_bytes, file);

@@ -19,6 +19,8 @@
 #include "scenario/load_scenario.hpp"
 #include "simulation/run_simulation.hpp"
 #include "simulation/shared_bed.hpp"
+#include "sweep/point_queue.hpp"
+#include "sweep/sweep_folder.hpp"
 #include "sweep/sweep_pictures.hpp"
 
 namespace soilbin::sweep {
@@ -26,13 +28,6 @@ namespace soilbin::sweep {
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path point_dir(const SweepOptions& o, const Point& p) { return o.out_dir / "points" / p.id; }
-fs::path log_file(const SweepOptions& o, const Point& p) { return o.out_dir / "logs" / (p.id + ".log"); }
-
-// The settled bed a point starts from, shared by every point with its bed key (simulation/shared_bed.hpp).
-std::string point_bed_key(const Plan& plan, const Point& p) { return bed_key(plan.request.scenario, plan.overrides(p)); }
-fs::path bed_file(const SweepOptions& o, const std::string& key) { return o.out_dir / "beds" / (key + ".bed"); }
 
 std::optional<nlohmann::json> read_json(const fs::path& file) {
     std::ifstream in(file);
@@ -43,8 +38,6 @@ std::optional<nlohmann::json> read_json(const fs::path& file) {
         return std::nullopt;  // never written half (atomic_file.hpp); a foreign file counts as not done
     }
 }
-
-bool point_done(const SweepOptions& o, const Point& p) { return fs::exists(point_dir(o, p) / "summary.json"); }
 
 nlohmann::json plan_record(const Plan& plan, const SweepOptions& options) {
     nlohmann::json record = plan.identity();
@@ -115,8 +108,8 @@ bool run_point(const Plan& plan, std::size_t index, const SweepOptions& options)
                                     std::to_string(plan.points.size()) + " points (0 to " +
                                     std::to_string(plan.points.size() - 1) + ")");
     const Point& p = plan.points[index];
-    if (point_done(options, p)) return false;
-    const fs::path done = point_dir(options, p), partial = fs::path(done.string() + ".partial");
+    if (point_done(options.out_dir, p)) return false;
+    const fs::path done = point_dir(options.out_dir, p), partial = fs::path(done.string() + ".partial");
     fs::remove_all(partial);
     fs::remove_all(done);  // a folder without its summary.json was not finished
     const std::vector<std::string> overrides = plan.overrides(p);
@@ -128,7 +121,7 @@ bool run_point(const Plan& plan, std::size_t index, const SweepOptions& options)
     run.show_progress = !options.quiet;
     run.resolved_scenario_toml = resolved_scenario_text(scenario, overrides);
     run.bed_key = point_bed_key(plan, p);
-    run.shared_bed_file = bed_file(options, run.bed_key);
+    run.shared_bed_file = bed_file(options.out_dir, run.bed_key);
     run_simulation(load_scenario(scenario, overrides), run);
     fs::rename(partial, done);
     return true;
@@ -136,7 +129,7 @@ bool run_point(const Plan& plan, std::size_t index, const SweepOptions& options)
 
 SweepTables collect_sweep(const Plan& plan, const SweepOptions& options) {
     std::vector<std::optional<nlohmann::json>> summaries(plan.points.size());
-    for (const Point& p : plan.points) summaries[p.index] = read_json(point_dir(options, p) / "summary.json");
+    for (const Point& p : plan.points) summaries[p.index] = read_json(point_dir(options.out_dir, p) / "summary.json");
     SweepTables tables = sweep_tables(plan, summaries, options.command_line);
     write_file_atomically(options.out_dir / "sweep.csv", tables.runs_csv);
     write_file_atomically(options.out_dir / "sweep_summary.csv", tables.summary_csv);
@@ -151,70 +144,57 @@ SweepTables collect_sweep(const Plan& plan, const SweepOptions& options) {
 std::size_t run_sweep(const Plan& plan, const SweepOptions& options) {
     fs::create_directories(options.out_dir / "points");
     fs::create_directories(options.out_dir / "logs");
-    std::vector<std::size_t> to_run;
-    for (const Point& p : plan.points)
-        if (!point_done(options, p)) to_run.push_back(p.index);
-    const std::size_t already = plan.points.size() - to_run.size();
+    PointQueue queue(plan, options);
     if (!options.quiet)
         std::fprintf(stderr, "sweep: %zu points (%zu grid points x %zu seeds), %zu done before, %zu to run, %d at a time\n",
-                     plan.points.size(), plan.grid_points, plan.axes.back().values.size(), already, to_run.size(),
-                     options.jobs);
-    const auto start = std::chrono::steady_clock::now();
-    struct Running {
-        std::size_t index;
-        std::chrono::steady_clock::time_point began;
-        std::string making_bed;  // the bed key this point settles for the others, if any
-    };
-    std::map<pid_t, Running> running;
+                     plan.points.size(), plan.grid_points, plan.axes.back().values.size(), queue.done_before(),
+                     queue.waiting(), options.jobs);
+    SweepProgress progress(plan, options, queue.waiting());
+    std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
     std::vector<std::size_t> failed;
-    std::set<std::string> beds_being_made;
-    std::vector<std::string> keys(plan.points.size());
-    for (const std::size_t index : to_run) keys[index] = point_bed_key(plan, plan.points[index]);
-    std::size_t finished = 0;
-    while (!to_run.empty() || !running.empty()) {
-        // In order, the points whose bed is made or not being made: a point
-        // never settles a bed another is settling, it waits for it.
-        for (auto it = to_run.begin(); it != to_run.end() && running.size() < static_cast<std::size_t>(options.jobs);) {
-            const std::string& key = keys[*it];
-            if (beds_being_made.count(key)) {
-                ++it;
-                continue;
-            }
-            const Point& p = plan.points[*it];
-            const bool makes_bed = !fs::exists(bed_file(options, key));
-            if (makes_bed) beds_being_made.insert(key);
+    while (!queue.empty() || !running.empty()) {
+        while (running.size() < static_cast<std::size_t>(options.jobs)) {
+            const std::optional<std::size_t> index = queue.next();
+            if (!index) break;  // the rest wait for a bed being settled, or none is left
             std::vector<std::string> argv = options.point_command;
-            argv.insert(argv.end(), {"--point", std::to_string(p.index), "--threads", std::to_string(options.threads)});
-            running[start_child(argv, log_file(options, p))] = {p.index, std::chrono::steady_clock::now(),
-                                                                makes_bed ? key : std::string()};
-            it = to_run.erase(it);
+            argv.insert(argv.end(), {"--point", std::to_string(*index), "--threads", std::to_string(options.threads)});
+            running[start_child(argv, point_log(options.out_dir, plan.points[*index]))] = {
+                *index, std::chrono::steady_clock::now()};
         }
         int status = 0;
         const pid_t pid = waitpid(-1, &status, 0);
         if (pid < 0) throw std::runtime_error("sweep: lost track of the points' processes");
         const auto it = running.find(pid);
         if (it == running.end()) continue;
-        const auto [index, began, made_bed] = it->second;
-        beds_being_made.erase(made_bed);
+        const auto [index, began] = it->second;
         running.erase(it);
-        ++finished;
-        const Point& p = plan.points[index];
-        const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && point_done(options, p);
+        queue.finished(index);
+        const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && point_done(options.out_dir, plan.points[index]);
         if (!ok) failed.push_back(index);
-        if (!options.quiet) {
-            const double elapsed_s = seconds_since(start);
-            const std::size_t left = to_run.size() + running.size();
-            const double left_s = elapsed_s / static_cast<double>(finished) * static_cast<double>(left);
-            std::fprintf(stderr, "sweep: %zu/%zu %s point %s (%s) in %.0f s; about %.0f s left\n", finished,
-                         finished + left, ok ? "done:" : "FAILED:", p.id.c_str(), settings_text(p).c_str(),
-                         seconds_since(began), left_s);
-        }
+        progress.finished(index, ok, seconds_since(began), queue.waiting() + running.size());
     }
-    for (const std::size_t index : failed)
-        std::fprintf(stderr, "sweep: point %s failed; its output is in %s\n", plan.points[index].id.c_str(),
-                     log_file(options, plan.points[index]).string().c_str());
+    report_failures(plan, options, failed);
     collect_sweep(plan, options);
     return failed.size();
+}
+
+SweepProgress::SweepProgress(const Plan& plan, const SweepOptions& options, std::size_t to_run)
+    : plan_(plan), quiet_(options.quiet), to_run_(to_run), start_(std::chrono::steady_clock::now()) {}
+
+void SweepProgress::finished(std::size_t index, bool ok, double point_wall_s, std::size_t left) {
+    ++finished_;
+    if (quiet_) return;
+    const Point& p = plan_.points[index];
+    const double elapsed_s = seconds_since(start_);
+    const double left_s = elapsed_s / static_cast<double>(finished_) * static_cast<double>(left);
+    std::fprintf(stderr, "sweep: %zu/%zu %s point %s (%s) in %.0f s; about %.0f s left\n", finished_, to_run_,
+                 ok ? "done:" : "FAILED:", p.id.c_str(), settings_text(p).c_str(), point_wall_s, left_s);
+}
+
+void report_failures(const Plan& plan, const SweepOptions& options, const std::vector<std::size_t>& failed) {
+    for (const std::size_t index : failed)
+        std::fprintf(stderr, "sweep: point %s failed; its output is in %s\n", plan.points[index].id.c_str(),
+                     point_log(options.out_dir, plan.points[index]).string().c_str());
 }
 
 }  // namespace soilbin::sweep

@@ -10,6 +10,7 @@
 //   plots/, montage.png    what to look at (sweep_pictures.hpp)
 // A point whose folder holds a summary.json is done and not run again, so a
 // sweep killed at any moment finishes with the same command.
+#include <chrono>
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -44,6 +45,22 @@ bool run_point(const Plan& plan, std::size_t index, const SweepOptions& options)
 // `point_command --point I`), printing progress; then collects. Returns the
 // number of points that failed (their logs are named on stderr).
 std::size_t run_sweep(const Plan& plan, const SweepOptions& options);
+
+// One line on stderr as each point ends: which, how long, about how long is left.
+class SweepProgress {
+public:
+    SweepProgress(const Plan& plan, const SweepOptions& options, std::size_t to_run);
+    void finished(std::size_t index, bool ok, double point_wall_s, std::size_t left);
+
+private:
+    const Plan& plan_;
+    bool quiet_;
+    std::size_t to_run_, finished_ = 0;
+    std::chrono::steady_clock::time_point start_;
+};
+
+// Names each failed point's log on stderr.
+void report_failures(const Plan& plan, const SweepOptions& options, const std::vector<std::size_t>& failed);
 
 // The tables of the points done so far, and their plots and montage, written into the folder.
 SweepTables collect_sweep(const Plan& plan, const SweepOptions& options);
