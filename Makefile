@@ -48,6 +48,7 @@ bench: build
 	mkdir -p bench
 	$(BUILD_DIR)/soilbin_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
 	  --benchmark_report_aggregates_only=true --benchmark_out=bench/results.json --benchmark_out_format=json
+	tests/benchmarks/sweep_overhead.sh $(BUILD_DIR)
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -96,6 +96,22 @@ FailurePlane failure_plane(const CellGrid& grid, const FailureZone& zone,
     plane.inner_deg = plane.angle_is_left ? plane.right_deg : plane.left_deg;
     if (const auto line = plane.angle_deg ? fit_x_on_y(plane.angle_points_m()) : std::nullopt)
         plane.outer_widening_per_rise = plane.angle_is_left ? -line->b : line->b;
+
+    // The outer boundary: a row's failed cells move less between beds than its farthest broken bond.
+    if (plane.angle_deg || plane.tool_side != 0) {
+        const double outward = plane.angle_is_left ? -1.0 : 1.0;
+        std::map<int, double> outer_edge_x;  // row -> the outer edge of its outermost zone cell
+        for (const std::size_t c : zone.cells) {
+            if (grid.centre(c).y < tip.y) continue;
+            const double x = grid.centre(c).x + outward * 0.5 * grid.cell_m;
+            const auto [it, fresh] = outer_edge_x.emplace(grid.row(c), x);
+            if (!fresh && (x - it->second) * outward > 0.0) it->second = x;
+        }
+        for (const auto& [row, x] : outer_edge_x)
+            plane.boundary_points_m.push_back({x, grid.centre(grid.index(0, row)).y});
+        if (const auto line = fit_x_on_y(plane.boundary_points_m))
+            plane.boundary_deg = std::atan2(1.0, outward * line->b) * 180.0 / std::numbers::pi;
+    }
     return plane;
 }
 

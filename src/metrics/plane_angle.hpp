@@ -31,6 +31,14 @@ struct FailurePlane {
     // rises, < 0 the crack leans back over the tool (angle_deg alone, in [0, 90], hides which).
     std::optional<double> outer_widening_per_rise;
     bool angle_is_left = false;                 // angle_deg is left_deg
+    // The zone's outer boundary: in each row from the tip up, the outer edge
+    // of the zone's outermost cell on the outer side, and the angle of its
+    // least-squares line to the horizontal measured on that side, in (0, 180):
+    // below 90 the zone widens as it rises, above 90 its edge leans back over
+    // the tool. Read from the failed cells, not from single bonds, it moves
+    // less from one bed to the next than angle_deg (docs/metrics.md).
+    std::vector<Vec2> boundary_points_m;
+    std::optional<double> boundary_deg;
     std::vector<Vec2> left_points_m, right_points_m;
     const std::vector<Vec2>& angle_points_m() const { return angle_is_left ? left_points_m : right_points_m; }
 };
@@ -49,6 +57,8 @@ int tool_side(const std::vector<std::vector<Vec2>>& pieces_m, Vec2 tip_m, double
 // touching the tool are skipped, so that the crack through the soil is never
 // read off the steel. The outer plane is the side opposite the tool (for a
 // tool over its tip, the side whose points reach farther from the tip).
+// The outer boundary is read on that side, from the zone's cells in the rows
+// whose centres are no lower than the tip.
 FailurePlane failure_plane(const CellGrid& grid, const FailureZone& zone,
                            const std::vector<std::vector<Vec2>>& tool_pieces_m,
                            const std::vector<Vec2>& broken_bonds_m);

@@ -62,6 +62,8 @@ TEST_CASE("a tool leaning at 30 degrees and a crack at 45: the outer plane is th
     CHECK(plane["inner_deg"].get<double>() == Approx(30.0).margin(2.0));
     // It widens away from the tool: 1 m out per metre of rise at 45 degrees.
     CHECK(plane["outer_widening_per_rise"].get<double>() == Approx(1.0).margin(0.05));
+    // The zone's failed cells give the same line: their outer edges follow the crack.
+    CHECK(plane["boundary_deg"].get<double>() == Approx(45.0).margin(2.0));
 }
 
 TEST_CASE("a tool face at 80 degrees and a crack at 50: the outer plane is 50", "[metrics][plane][outer]") {
@@ -89,6 +91,8 @@ TEST_CASE("a crack leaning back over the tool is followed up to the surface, its
     // step 1-2 degrees off the line: the fit gives 78.3 degrees.
     CHECK(plane["angle_deg"].get<double>() == Approx(80.0).margin(2.5));
     CHECK(plane["outer_widening_per_rise"].get<double>() == Approx(-cot_deg(80.0)).margin(0.05));
+    // Measured on the outer side, a crack leaning back reads beyond 90 degrees: 180 - 80.
+    CHECK(plane["boundary_deg"].get<double>() == Approx(100.0).margin(3.0));
 }
 
 TEST_CASE("mirrored, a tool leaning over the right reads its crack on the left", "[metrics][plane][outer]") {
@@ -101,6 +105,7 @@ TEST_CASE("mirrored, a tool leaning over the right reads its crack on the left",
     CHECK(plane["angle_deg"].get<double>() == Approx(45.0).margin(1.0));
     CHECK(plane["left_deg"] == plane["angle_deg"]);
     CHECK(plane["outer_widening_per_rise"].get<double>() == Approx(1.0).margin(0.05));
+    CHECK(plane["boundary_deg"].get<double>() == Approx(45.0).margin(2.0));  // on the left, as the crack
 }
 
 TEST_CASE("a curved shank: the plane is the 70 degree crack, not the arc of the shank's face", "[metrics][plane][outer]") {
@@ -126,6 +131,7 @@ TEST_CASE("a curved shank: the plane is the 70 degree crack, not the arc of the 
     const nlohmann::json plane = failure_metrics(in)["failure_plane_angle_deg"][0];
     CHECK(plane["outer_side"] == "right");
     CHECK(plane["angle_deg"].get<double>() == Approx(70.0).margin(1.0));
+    CHECK(plane["boundary_deg"].get<double>() == Approx(70.0).margin(2.5));
     // The inner edge follows the arc, whose chord from the tip to the surface is at 45 degrees.
     CHECK(plane["inner_deg"].get<double>() < 60.0);
 }
