@@ -175,6 +175,10 @@ endif()
 # A kernel change's speed and bits side by side (docs/performance.md); built by `make bench`.
 add_executable(soilbin_step_hash EXCLUDE_FROM_ALL tests/benchmarks/step_hash.cpp)
 target_link_libraries(soilbin_step_hash PRIVATE soilbin_core)
+# The disc-floor restitution against dt (docs/convergence.md); built by `make bench`.
+add_executable(soilbin_restitution EXCLUDE_FROM_ALL tests/benchmarks/restitution.cpp)
+target_include_directories(soilbin_restitution PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(soilbin_restitution PRIVATE soilbin_core)
 
 if(SOILBIN_TESTS)
   enable_testing()

@@ -44,7 +44,7 @@ test: viewer-test-deps build  # node first: CMake looks for it when it configure
 # Benchmarks (not part of make test): medians of 5 repetitions, interleaved in random order so that
 # the machine's drift spreads over all of them, to bench/results.json.
 bench: build
-	cmake --build $(BUILD_DIR) -j $(JOBS) --target soilbin_bench soilbin_step_hash
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target soilbin_bench soilbin_step_hash soilbin_restitution
 	mkdir -p bench
 	$(BUILD_DIR)/soilbin_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
 	  --benchmark_report_aggregates_only=true --benchmark_out=bench/results.json --benchmark_out_format=json
