@@ -205,6 +205,7 @@ if(SOILBIN_TESTS)
     tests/engines/reference/disc_records_test.cpp
     tests/engines/reference/pair_incidence_test.cpp
     tests/engines/reference/rigid_neighbours_test.cpp
+    tests/engines/reference/mirror_symmetry_test.cpp
     tests/simulation/paper_scenarios_test.cpp
     tests/simulation/float_cases_test.cpp
     tests/cli/cli_test.cpp

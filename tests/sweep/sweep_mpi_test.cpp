@@ -22,7 +22,7 @@ TEST_CASE("mpirun -n 2 deals a sweep's points and writes the tables a --jobs swe
     const auto r = run_soilbin(args + (scratch / "mpi").string(), mpirun);
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
-    CHECK_THAT(r.output, Catch::Contains("on 2 MPI ranks"));
+    CHECK_THAT(r.output, Catch::Contains("on 2 MPI worker ranks"));
     for (const char* table : {"sweep.csv", "sweep_summary.csv"})
         CHECK(read_text((scratch / "mpi" / table).string()) == read_text((scratch / "jobs" / table).string()));
     const fs::path point = fs::path("points") / "3_contact.dc=0.05_run.seed=2";
