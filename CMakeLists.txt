@@ -234,6 +234,7 @@ if(SOILBIN_TESTS)
     tests/teaching/tutorial_pages_test.cpp
     tests/observers/frames_file_test.cpp
     tests/viewer/view_page_test.cpp
+    tests/docs/cited_paths_test.cpp
     tests/simulation/shared_bed_test.cpp
     tests/sweep/sweep_plan_test.cpp
     tests/sweep/sweep_stats_test.cpp
