@@ -1,3 +1,6 @@
+// The docs as references: every path of the repository that the README and
+// the docs cite exists, and they speak of the project alone.
+//
 // Every path of the repository that the README and the docs cite exists: a
 // reader who follows one finds the file. A citation is a path under src/,
 // bonds/, tests/, scenarios/, docs/ or .ci/ (in backquotes or plain text),
@@ -72,3 +75,16 @@ TEST_CASE("every repository path the README and the docs cite exists", "[docs]")
     }
     CHECK(citations > 200);  // the scan reads the docs at all
 }
+
+TEST_CASE("the docs speak of the project alone: no issue numbers, sessions or closing notes", "[docs]") {
+    // The history is in git; a reader of the repository has no issue tracker's numbers.
+    const std::regex diary(R"(closing note|this session|\bissue #?[0-9]+|(^|[^\w&/])#[0-9]{1,3}\b)", std::regex::icase);
+    for (const fs::path& doc : documents()) {
+        const std::string text = read(doc);
+        std::smatch found;
+        const bool diary_found = std::regex_search(text, found, diary);
+        INFO(doc.filename().string() << (diary_found ? ": " + found.str() : std::string()));
+        CHECK_FALSE(diary_found);
+    }
+}
+
