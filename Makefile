@@ -1,6 +1,7 @@
 # The two set-up commands of the README, for a fresh clone on Debian 12 (as root).
 #   make run   install dependencies, build Release, run the default paper scenario
 #   make test  install dependencies, build, run the test suite through ctest
+#   make test-portable  the kernels built without -march=native, and their bit-for-bit tests (CI runs it)
 #   make bench the engines' speed on the paper scenario (Google Benchmark), not part of make test
 BUILD_DIR ?= build
 SCENARIO  ?= scenarios/paper/two-curved-shanks.toml
@@ -12,7 +13,7 @@ DEBIAN_PACKAGES = build-essential cmake libbox2d-dev libeigen3-dev catch2 libfcc
 # elsewhere (NodeSource bundles npm) conflicts with Debian's npm package.
 NODE_PACKAGES = nodejs npm
 
-.PHONY: deps build run test viewer-test-deps bench clean
+.PHONY: deps build run test test-portable viewer-test-deps bench clean
 
 deps:
 	@missing=$$(for p in $(DEBIAN_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -40,6 +41,13 @@ viewer-test-deps: deps
 
 test: viewer-test-deps build  # node first: CMake looks for it when it configures
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# The kernels built without -march=native (the portable build a package
+# would ship), and their tests: the same bits as the plain loop there too.
+test-portable: deps
+	cmake -S . -B $(BUILD_DIR)-portable -DCMAKE_BUILD_TYPE=Release -DSOILBIN_NATIVE=OFF
+	cmake --build $(BUILD_DIR)-portable -j $(JOBS) --target soilbin_tests
+	$(BUILD_DIR)-portable/soilbin_tests "[reference],[micro],[symmetry]"
 
 # Benchmarks (not part of make test): medians of 5 repetitions, interleaved in random order so that
 # the machine's drift spreads over all of them, to bench/results.json.
