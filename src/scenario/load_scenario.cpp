@@ -687,16 +687,6 @@ toml::table parse_toml(std::string_view text, const fs::path& file) {
     }
 }
 
-std::string read_text_file(const fs::path& file) {
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) throw ScenarioError({file.string() + ": no such scenario file"});
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in) throw ScenarioError({file.string() + ": cannot read the scenario file"});
-    return text.str();
-}
-
 // The table with the overrides applied, and the paths they set.
 std::pair<toml::table, std::set<std::string>> prepare(std::string_view text, const fs::path& file,
                                                       const std::vector<std::string>& overrides) {
@@ -710,8 +700,18 @@ std::pair<toml::table, std::set<std::string>> prepare(std::string_view text, con
 ScenarioError::ScenarioError(std::vector<std::string> messages_in)
     : std::runtime_error(join_lines(messages_in)), messages(std::move(messages_in)) {}
 
+std::string read_scenario_text(const fs::path& file) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw ScenarioError({file.string() + ": no such scenario file"});
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) throw ScenarioError({file.string() + ": cannot read the scenario file"});
+    return text.str();
+}
+
 Scenario load_scenario(const fs::path& file, const std::vector<std::string>& overrides) {
-    return load_scenario_from_string(read_text_file(file), file, overrides);
+    return load_scenario_from_string(read_scenario_text(file), file, overrides);
 }
 
 Scenario load_scenario_from_string(std::string_view toml_text, const fs::path& pretend_path,
@@ -721,7 +721,7 @@ Scenario load_scenario_from_string(std::string_view toml_text, const fs::path& p
 }
 
 toml::table resolved_scenario_table(const fs::path& file, const std::vector<std::string>& overrides) {
-    return resolved_scenario_table_from_string(read_text_file(file), file, overrides);
+    return resolved_scenario_table_from_string(read_scenario_text(file), file, overrides);
 }
 
 std::string resolved_scenario_text(const std::string& file_as_given, const std::vector<std::string>& overrides) {

@@ -25,6 +25,10 @@ struct ScenarioError : std::runtime_error {
 
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
+// A scenario file's text, for loading it many times (a sweep's points);
+// throws ScenarioError where it is missing or cannot be read.
+std::string read_scenario_text(const std::filesystem::path& file);
+
 // As load_scenario, for TOML text in memory; `pretend_path` is the name used
 // in messages and the folder that a relative packing.file is relative to.
 Scenario load_scenario_from_string(std::string_view toml_text, const std::filesystem::path& pretend_path,

@@ -15,6 +15,7 @@
 #include "observers/snapshots.hpp"
 #include "observers/summary_json.hpp"
 #include "observers/timeseries_csv.hpp"
+#include "observers/wall_clock.hpp"
 #include "scenario/derived.hpp"
 #include "simulation/prepare_packing.hpp"
 #include "simulation/shared_bed.hpp"
@@ -22,12 +23,6 @@
 namespace soilbin {
 
 namespace fs = std::filesystem;
-
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-}  // namespace
 
 nlohmann::json run_simulation(const Scenario& s, const RunOptions& options) {
     omp_set_num_threads(options.threads);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "observers/wall_clock.hpp"
 #include "sweep/point_queue.hpp"
 #include "sweep/sweep_folder.hpp"
 
@@ -22,10 +23,6 @@ namespace {
 
 constexpr int kReady = 1, kWork = 2;
 constexpr std::int64_t kStop = -1, kNothingYet = -1;
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Runs one point in this process with its output in the point's log, as a
 // child of --jobs would write it; false where the run failed.

@@ -16,9 +16,9 @@
 #include <stdexcept>
 
 #include "observers/atomic_file.hpp"
+#include "observers/wall_clock.hpp"
 #include "scenario/load_scenario.hpp"
 #include "simulation/run_simulation.hpp"
-#include "simulation/shared_bed.hpp"
 #include "sweep/point_queue.hpp"
 #include "sweep/sweep_folder.hpp"
 #include "sweep/sweep_pictures.hpp"
@@ -43,16 +43,6 @@ nlohmann::json plan_record(const Plan& plan, const SweepOptions& options) {
     nlohmann::json record = plan.identity();
     record["engine"] = options.engine;
     return record;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-std::string settings_text(const Point& p) {
-    std::string text;
-    for (const auto& [key, value] : p.settings) text += (text.empty() ? "" : ", ") + key + "=" + value;
-    return text;
 }
 
 // Starts `argv` with its output into `log`; the child dies with this process
@@ -188,7 +178,7 @@ void SweepProgress::finished(std::size_t index, bool ok, double point_wall_s, st
     const double elapsed_s = seconds_since(start_);
     const double left_s = elapsed_s / static_cast<double>(finished_) * static_cast<double>(left);
     std::fprintf(stderr, "sweep: %zu/%zu %s point %s (%s) in %.0f s; about %.0f s left\n", finished_, to_run_,
-                 ok ? "done:" : "FAILED:", p.id.c_str(), settings_text(p).c_str(), point_wall_s, left_s);
+                 ok ? "done:" : "FAILED:", p.id.c_str(), p.settings_text().c_str(), point_wall_s, left_s);
 }
 
 void report_failures(const Plan& plan, const SweepOptions& options, const std::vector<std::size_t>& failed) {

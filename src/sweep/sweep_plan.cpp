@@ -1,8 +1,6 @@
 #include "sweep/sweep_plan.hpp"
 
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include "scenario/load_scenario.hpp"
@@ -33,23 +31,12 @@ std::string folder_safe(const std::string& text) {
 std::string point_id(std::size_t index, std::size_t width, const Point& p) {
     std::string number = std::to_string(index);
     std::string id = std::string(width > number.size() ? width - number.size() : 0, '0') + number;
-    for (const auto& [key, value] : p.settings) id += "_" + folder_safe(key + "=" + value);
+    for (const auto& [key, value] : p.settings) {
+        id += '_';  // appended piecewise: GCC 12 warns (falsely, -Wrestrict) on "_" + std::string
+        id += folder_safe(key + "=" + value);
+    }
     constexpr std::size_t kLongest = 120;  // well inside any file system's name limit
     return id.size() > kLongest ? id.substr(0, kLongest) : id;
-}
-
-std::string settings_text(const Point& p) {
-    std::string text;
-    for (const auto& [key, value] : p.settings) text += (text.empty() ? "" : ", ") + key + "=" + value;
-    return text;
-}
-
-std::string read_file(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::invalid_argument(file.string() + ": cannot read the scenario file");
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
 }
 
 [[noreturn]] void throw_refusal(const std::vector<std::string>& problems) {
@@ -92,6 +79,12 @@ Axis parse_axis(const std::string& vary) {
     for (const std::string& v : axis.values)
         if (v.empty()) throw std::invalid_argument("--vary '" + vary + "': an empty value in the list");
     return axis;
+}
+
+std::string Point::settings_text() const {
+    std::string text;
+    for (const auto& [key, value] : settings) text += (text.empty() ? "" : ", ") + key + "=" + value;
+    return text;
 }
 
 std::vector<std::string> Plan::overrides(const Point& p) const {
@@ -160,7 +153,7 @@ Plan make_plan(const PlanRequest& request) {
     }
 
     // Every point as the loader would take it; one message once, with the first point that gave it.
-    const std::string text = read_file(request.scenario);
+    const std::string text = read_scenario_text(request.scenario);
     std::set<std::string> seen;
     for (const Point& p : plan.points) {
         if (request.only_point && *request.only_point != p.index) continue;
@@ -168,7 +161,7 @@ Plan make_plan(const PlanRequest& request) {
             load_scenario_from_string(text, request.scenario, plan.overrides(p));
         } catch (const ScenarioError& e) {
             for (const std::string& m : e.messages)
-                if (seen.insert(m).second) problems.push_back(m + "   [point " + p.id + ": " + settings_text(p) + "]");
+                if (seen.insert(m).second) problems.push_back(m + "   [point " + p.id + ": " + p.settings_text() + "]");
         }
     }
     if (!problems.empty()) throw_refusal(problems);

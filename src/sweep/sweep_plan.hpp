@@ -26,6 +26,7 @@ struct Point {
     std::size_t grid_point = 0;  // the same settings but for the seed share it
     std::string id;              // its folder's name under points/
     std::vector<std::pair<std::string, std::string>> settings;  // the varied keys' values, run.seed last
+    std::string settings_text() const;                          // "contact.dc=0.005, run.seed=2"
 };
 
 struct PlanRequest {

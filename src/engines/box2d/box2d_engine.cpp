@@ -5,6 +5,7 @@
 
 #include "geometry/rigid_surfaces.hpp"
 #include "motion/motion.hpp"
+#include "observers/wall_clock.hpp"
 #include "scenario/derived.hpp"
 
 namespace soilbin::box2d {
@@ -19,10 +20,6 @@ std::uintptr_t tag(Part part, std::size_t index) {
 }
 Part part_of(b2Fixture* f) { return static_cast<Part>(f->GetUserData().pointer >> 40); }
 std::size_t index_of(b2Fixture* f) { return f->GetUserData().pointer & ((std::uintptr_t{1} << 40) - 1); }
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 }  // namespace
 
