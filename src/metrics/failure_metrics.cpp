@@ -46,7 +46,8 @@ nlohmann::json failure_metrics(const MetricsInput& in, const MetricsSettings& se
         const char* sides[3] = {"left", "over", "right"};
         planes.push_back({{"tool", tool.name},
                           {"angle_deg", or_null(plane.angle_deg)},
-                          {"boundary_deg", or_null(plane.boundary_deg)},
+                          {"enclosing_deg", or_null(plane.enclosing_deg)},
+                          {"enclosing_widening_per_rise", or_null(plane.enclosing_widening_per_rise)},
                           {"outer_side", plane.angle_deg ? nlohmann::json(plane.angle_is_left ? "left" : "right")
                                                          : nlohmann::json(nullptr)},
                           {"outer_widening_per_rise", or_null(plane.outer_widening_per_rise)},

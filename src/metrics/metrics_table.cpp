@@ -20,7 +20,7 @@ std::string metrics_table(const nlohmann::json& m) {
     std::string out;
     char line[512];
     std::snprintf(line, sizeof line, "%-16s %12s %15s %12s %13s %16s %15s %10s %14s\n", "tool", "zone_area_m2",
-                  "plane_angle_deg", "heave_max_m", "heave_mean_m", "porosity_before", "porosity_after", "work_J",
+                  "enclosing_deg", "heave_max_m", "heave_mean_m", "porosity_before", "porosity_after", "work_J",
                   "mean_power_W");
     out += line;
     const std::size_t tools = m.contains("failure_zones") ? m["failure_zones"].size() : 0;
@@ -28,7 +28,7 @@ std::string metrics_table(const nlohmann::json& m) {
         const std::string name = m["failure_zones"][t].value("tool", "?");
         std::snprintf(line, sizeof line, "%-16s %12s %15s %12s %13s %16s %15s %10s %14s\n", name.c_str(),
                       cell(m, "failure_zones", t, "area_m2", "%.4g").c_str(),
-                      cell(m, "failure_plane_angle_deg", t, "angle_deg", "%.1f").c_str(),
+                      cell(m, "failure_plane_angle_deg", t, "enclosing_deg", "%.1f").c_str(),
                       cell(m, "surface_heave_m", t, "max_m", "%.3g").c_str(),
                       cell(m, "surface_heave_m", t, "mean_m", "%.3g").c_str(),
                       cell(m, "loosening", t, "porosity_initial", "%.3f").c_str(),

@@ -97,22 +97,48 @@ FailurePlane failure_plane(const CellGrid& grid, const FailureZone& zone,
     if (const auto line = plane.angle_deg ? fit_x_on_y(plane.angle_points_m()) : std::nullopt)
         plane.outer_widening_per_rise = plane.angle_is_left ? -line->b : line->b;
 
-    // The outer boundary: a row's failed cells move less between beds than its farthest broken bond.
+    // The enclosing plane, x = x0 + outward b (y - tip.y) from the tool's
+    // outer corner at the tip's height: its area out from the tool's face over
+    // the rows, sum h (outward (x0 - face) + b (y - tip.y)), equals the zone's
+    // cells out from the face, sum h w.
     if (plane.angle_deg || plane.tool_side != 0) {
-        const double outward = plane.angle_is_left ? -1.0 : 1.0;
-        std::map<int, double> outer_edge_x;  // row -> the outer edge of its outermost zone cell
+        const double outward = plane.angle_is_left ? -1.0 : 1.0, h = grid.cell_m;
+        const double x0 = outermost_x_at(tool_pieces_m, tip.y, outward).value_or(tip.x);
+        auto face_x = [&](double y) { return outermost_x_at(tool_pieces_m, y, outward).value_or(x0); };
+        std::map<int, int> cells_out;  // row -> zone cells whose centre lies beyond the tool's face
         for (const std::size_t c : zone.cells) {
-            if (grid.centre(c).y < tip.y) continue;
-            const double x = grid.centre(c).x + outward * 0.5 * grid.cell_m;
-            const auto [it, fresh] = outer_edge_x.emplace(grid.row(c), x);
-            if (!fresh && (x - it->second) * outward > 0.0) it->second = x;
+            const Vec2 centre = grid.centre(c);
+            if (centre.y < tip.y) continue;
+            cells_out[grid.row(c)] += (centre.x - face_x(centre.y)) * outward > 0.0 ? 1 : 0;
         }
-        for (const auto& [row, x] : outer_edge_x)
-            plane.boundary_points_m.push_back({x, grid.centre(grid.index(0, row)).y});
-        if (const auto line = fit_x_on_y(plane.boundary_points_m))
-            plane.boundary_deg = std::atan2(1.0, outward * line->b) * 180.0 / std::numbers::pi;
+        double zone_width_sum = 0.0, face_sum = 0.0, rise_sum = 0.0;
+        for (const auto& [row, n] : cells_out) {
+            const double y = grid.centre(grid.index(0, row)).y;
+            zone_width_sum += n * h;
+            face_sum += outward * (x0 - face_x(y));
+            rise_sum += y - tip.y;
+            plane.enclosing_top_y_m = y + 0.5 * h;
+        }
+        plane.enclosing_from_m = {x0, tip.y};
+        if (cells_out.size() >= 2 && rise_sum > 0.0) {
+            const double b = (zone_width_sum - face_sum) / rise_sum;
+            plane.enclosing_widening_per_rise = b;
+            plane.enclosing_deg = std::atan2(1.0, b) * 180.0 / std::numbers::pi;
+        }
     }
     return plane;
+}
+
+std::optional<double> outermost_x_at(const std::vector<std::vector<Vec2>>& pieces_m, double y, double outward) {
+    std::optional<double> outermost;
+    for (const auto& piece : pieces_m)
+        for (std::size_t k = 0; k < piece.size(); ++k) {
+            const Vec2 p = piece[k], q = piece[(k + 1) % piece.size()];
+            if ((p.y - y) * (q.y - y) > 0.0 || p.y == q.y) continue;
+            const double x = p.x + (q.x - p.x) * (y - p.y) / (q.y - p.y);
+            if (!outermost || (x - *outermost) * outward > 0.0) outermost = x;
+        }
+    return outermost;
 }
 
 Vec2 tool_tip(const std::vector<std::vector<Vec2>>& pieces_m) {

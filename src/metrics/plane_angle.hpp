@@ -1,7 +1,8 @@
 #pragma once
-// The failure plane of a tool: a straight line fitted through the broken bonds
-// on the outer boundary of its zone, the side away from the tool, from the
-// tool tip up to the surface (docs/metrics.md).
+// The failure plane of a tool, on the side of its zone away from the tool, from
+// the tool tip up to the surface (docs/metrics.md): a straight line fitted
+// through the broken bonds on the zone's outer boundary, and the straight
+// plane that encloses the zone's area with the tool's face.
 #include <optional>
 #include <vector>
 
@@ -31,20 +32,31 @@ struct FailurePlane {
     // rises, < 0 the crack leans back over the tool (angle_deg alone, in [0, 90], hides which).
     std::optional<double> outer_widening_per_rise;
     bool angle_is_left = false;                 // angle_deg is left_deg
-    // The zone's outer boundary: in each row from the tip up, the outer edge
-    // of the zone's outermost cell on the outer side, and the angle of its
-    // least-squares line to the horizontal measured on that side, in (0, 180):
-    // below 90 the zone widens as it rises, above 90 its edge leans back over
-    // the tool. Read from the failed cells, not from single bonds, it moves
-    // less from one bed to the next than angle_deg (docs/metrics.md).
-    std::vector<Vec2> boundary_points_m;
-    std::optional<double> boundary_deg;
+    // The enclosing plane (docs/metrics.md): the straight line from the
+    // tool's outer corner at the tip's height (the tip itself for a pointed
+    // tool) that, with the tool's track, encloses as much area on the tool's
+    // outer side as the zone holds there, row by row from the tip to the
+    // zone's top. The paper defines the zone as the area enclosed by the
+    // failure plane and the shank's track (its Fig. 12); this inverts that.
+    // An area, not an edge, it moves little from one bed to the next.
+    // enclosing_deg is its angle to the horizontal measured on the outer side,
+    // in (0, 180): below 90 the zone widens as it rises, above 90 the plane
+    // leans back over the tool. enclosing_widening_per_rise is its dx/dy,
+    // + outward; it runs from enclosing_from_m up to enclosing_top_y_m, the
+    // top of the zone's highest row.
+    std::optional<double> enclosing_deg, enclosing_widening_per_rise;
+    Vec2 enclosing_from_m{};
+    double enclosing_top_y_m = 0.0;
     std::vector<Vec2> left_points_m, right_points_m;
     const std::vector<Vec2>& angle_points_m() const { return angle_is_left ? left_points_m : right_points_m; }
 };
 
 // The tip: the lowest vertex of the pieces (the middle of those within 1 mm of it).
 Vec2 tool_tip(const std::vector<std::vector<Vec2>>& pieces_m);
+
+// The outermost x (outward = +1: largest, -1: smallest) where the horizontal
+// line at y crosses the pieces (convex polygons); empty where it crosses none.
+std::optional<double> outermost_x_at(const std::vector<std::vector<Vec2>>& pieces_m, double y, double outward);
 
 // Which side of the tip the tool's body lies on: the sign of (mean x of its
 // vertices - tip x), 0 when that is within one cell (a shank standing over its tip).
@@ -57,7 +69,7 @@ int tool_side(const std::vector<std::vector<Vec2>>& pieces_m, Vec2 tip_m, double
 // touching the tool are skipped, so that the crack through the soil is never
 // read off the steel. The outer plane is the side opposite the tool (for a
 // tool over its tip, the side whose points reach farther from the tip).
-// The outer boundary is read on that side, from the zone's cells in the rows
+// The enclosing plane is read on that side, from the zone's cells in the rows
 // whose centres are no lower than the tip.
 FailurePlane failure_plane(const CellGrid& grid, const FailureZone& zone,
                            const std::vector<std::vector<Vec2>>& tool_pieces_m,

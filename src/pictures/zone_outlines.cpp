@@ -24,15 +24,12 @@ std::vector<std::pair<Vec2, Vec2>> zone_edges_m(const metrics::CellGrid& grid, c
     return edges;
 }
 
-void set_plane(ZoneOutline& outline, const metrics::CellGrid& grid, const metrics::FailurePlane& plane, Vec2 tip_m) {
-    const std::vector<Vec2>& points = plane.angle_points_m();
-    const auto line = plane.angle_deg ? metrics::fit_x_on_y(points) : std::nullopt;
-    if (!line) return;
-    double top = tip_m.y;
-    for (const Vec2& p : points) top = std::max(top, p.y + 0.5 * grid.cell_m);
+void set_plane(ZoneOutline& outline, const metrics::FailurePlane& plane) {
+    if (!plane.enclosing_widening_per_rise) return;
+    const double outward = plane.angle_is_left ? -1.0 : 1.0, rise = plane.enclosing_top_y_m - plane.enclosing_from_m.y;
     outline.has_plane = true;
-    outline.plane_from_m = {line->x_at(tip_m.y), tip_m.y};
-    outline.plane_to_m = {line->x_at(top), top};
+    outline.plane_from_m = plane.enclosing_from_m;
+    outline.plane_to_m = plane.enclosing_from_m + Vec2{outward * *plane.enclosing_widening_per_rise * rise, rise};
 }
 
 std::vector<ZoneOutline> zone_outlines(const SavedRun& run) {
@@ -50,7 +47,7 @@ std::vector<ZoneOutline> zone_outlines(const SavedRun& run) {
         ZoneOutline outline;
         outline.edges_m = zone_edges_m(grid, zone);
         const metrics::FailurePlane plane = metrics::failure_plane(grid, zone, tool.pieces_m, broken);
-        set_plane(outline, grid, plane, plane.tip_m);
+        set_plane(outline, plane);
         outlines.push_back(std::move(outline));
     }
     return outlines;

@@ -15,9 +15,9 @@ namespace soilbin::pictures {
 // The cell edges between the zone and the rest of the grid: its outline, holes included.
 std::vector<std::pair<Vec2, Vec2>> zone_edges_m(const metrics::CellGrid& grid, const metrics::FailureZone& zone);
 
-// The outer failure plane (angle_deg's side) from the tip's height up to the
-// top of that side's cells; none for a plane the metrics leave null.
-void set_plane(ZoneOutline& outline, const metrics::CellGrid& grid, const metrics::FailurePlane& plane, Vec2 tip_m);
+// The enclosing plane (enclosing_deg) from the tip up to the top of the
+// zone's highest row; none for a plane the metrics leave null.
+void set_plane(ZoneOutline& outline, const metrics::FailurePlane& plane);
 
 // One per scenario tool, in order.
 std::vector<ZoneOutline> zone_outlines(const SavedRun& run);

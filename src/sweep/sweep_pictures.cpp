@@ -18,7 +18,7 @@ const std::vector<std::string> kHeadlineMetrics = {
     "bonds_broken.shear_tension",
     "first_failure_time_s",
     "metrics.failure_zones.*.area_m2",
-    "metrics.failure_plane_angle_deg.*.boundary_deg",
+    "metrics.failure_plane_angle_deg.*.enclosing_deg",
     "metrics.surface_heave_m.*.max_m",
     "tools.*.work_on_soil_J",
     "tools.*.peak_force_N",

@@ -1,7 +1,7 @@
 #pragma once
 // A hand-made bed for the metrics tests: a square lattice of discs 4 mm apart
-// (r = 2.5 mm, so the lowest disc bottom is at y = 0) in a bin 0.40 m wide,
-// 50 rows high (surface near 0.20 m), each disc bonded to its right and upper
+// (r = 2.5 mm, so the lowest disc bottom is at y = 0) in a bin 0.40 m wide
+// (100 columns) and 50 rows high (surface near 0.20 m) unless told, each disc bonded to its right and upper
 // neighbour. The offsets keep every bond midpoint off the 1 cm cell edges.
 #include <functional>
 #include <vector>
@@ -10,22 +10,21 @@
 
 namespace soilbin::metrics::test {
 
-inline constexpr double kWidth_m = 0.40;
 inline constexpr int kColumns = 100, kRows = 50;
 
-inline MetricsInput lattice_bed() {
+inline MetricsInput lattice_bed(int rows = kRows, int columns = kColumns) {
     MetricsInput in;
-    in.bin_width_m = kWidth_m;
-    for (int j = 0; j < kRows; ++j)
-        for (int i = 0; i < kColumns; ++i) {
-            in.initial.centre_m.push_back({-0.5 * kWidth_m + 0.0025 + 0.004 * i, 0.0025 + 0.004 * j});
+    in.bin_width_m = 0.004 * columns;
+    for (int j = 0; j < rows; ++j)
+        for (int i = 0; i < columns; ++i) {
+            in.initial.centre_m.push_back({-0.5 * in.bin_width_m + 0.0025 + 0.004 * i, 0.0025 + 0.004 * j});
             in.initial.r_m.push_back(0.0025);
         }
-    auto id = [](int i, int j) { return static_cast<std::size_t>(j * kColumns + i); };
-    for (int j = 0; j < kRows; ++j)
-        for (int i = 0; i < kColumns; ++i) {
-            if (i + 1 < kColumns) in.bonds.push_back({id(i, j), id(i + 1, j)});
-            if (j + 1 < kRows) in.bonds.push_back({id(i, j), id(i, j + 1)});
+    auto id = [=](int i, int j) { return static_cast<std::size_t>(j * columns + i); };
+    for (int j = 0; j < rows; ++j)
+        for (int i = 0; i < columns; ++i) {
+            if (i + 1 < columns) in.bonds.push_back({id(i, j), id(i + 1, j)});
+            if (j + 1 < rows) in.bonds.push_back({id(i, j), id(i, j + 1)});
         }
     in.final = in.initial;
     return in;

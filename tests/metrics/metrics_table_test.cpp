@@ -9,7 +9,7 @@
 TEST_CASE("the metrics table has a row per tool and a dash for a null metric", "[metrics][table]") {
     const nlohmann::json m = nlohmann::json::parse(R"({
         "failure_zones": [{"tool": "left-shank", "area_m2": 0.0454}, {"tool": "fixed", "area_m2": 0.0}],
-        "failure_plane_angle_deg": [{"angle_deg": 55.0}, {"angle_deg": null}],
+        "failure_plane_angle_deg": [{"angle_deg": 48.0, "enclosing_deg": 55.0}, {"enclosing_deg": null}],
         "surface_heave_m": [{"max_m": 0.037, "mean_m": 0.023}, {"max_m": 0.0, "mean_m": 0.0}],
         "loosening": [{"porosity_initial": 0.136, "porosity_final": 0.198}, {"porosity_initial": 0.1, "porosity_final": 0.1}],
         "tools": [{"work_J": 129.5, "mean_power_W": 129.5}, {"work_J": 0.0, "mean_power_W": null}],
@@ -19,7 +19,8 @@ TEST_CASE("the metrics table has a row per tool and a dash for a null metric", "
     CHECK_THAT(table, Catch::Contains("mean_power_W"));
     CHECK_THAT(table, Catch::Contains("left-shank"));
     CHECK_THAT(table, Catch::Contains("0.0454"));
-    CHECK_THAT(table, Catch::Contains("55.0"));
+    CHECK_THAT(table, Catch::Contains("55.0"));  // the enclosing plane, not the edge fit
+    CHECK_THAT(table, !Catch::Contains("48.0"));
     CHECK_THAT(table, Catch::Contains("0.198"));
     CHECK_THAT(table, Catch::Contains("129.5"));
     CHECK_THAT(table, Catch::Contains("0.0770 (of 21252 bonds"));

@@ -28,9 +28,9 @@ std::vector<Vec2> ccw(std::vector<Vec2> v) {
 
 // A straight bar 1 cm wide at its flat bottom (y = 0.10 m, from x = -1 cm to 0),
 // leaning over the left at face_deg: its right face runs from (0, 0.10) up and
-// left to y = 0.30, out of the bed. side = -1 mirrors it (x -> -x).
-ToolAtStart leaning_tool(double face_deg, double side = 1.0) {
-    const double w = 0.01, rise = 0.20, run = rise * cot_deg(face_deg);
+// left to y = 0.10 + rise, out of the bed. side = -1 mirrors it (x -> -x).
+ToolAtStart leaning_tool(double face_deg, double side = 1.0, double rise = 0.20) {
+    const double w = 0.01, run = rise * cot_deg(face_deg);
     ToolAtStart t;
     t.name = "leaning";
     t.pieces_m = {ccw({{side * -w, 0.10}, {0.0, 0.10}, {side * -run, 0.10 + rise}, {side * (-run - w), 0.10 + rise}})};
@@ -62,8 +62,6 @@ TEST_CASE("a tool leaning at 30 degrees and a crack at 45: the outer plane is th
     CHECK(plane["inner_deg"].get<double>() == Approx(30.0).margin(2.0));
     // It widens away from the tool: 1 m out per metre of rise at 45 degrees.
     CHECK(plane["outer_widening_per_rise"].get<double>() == Approx(1.0).margin(0.05));
-    // The zone's failed cells give the same line: their outer edges follow the crack.
-    CHECK(plane["boundary_deg"].get<double>() == Approx(45.0).margin(2.0));
 }
 
 TEST_CASE("a tool face at 80 degrees and a crack at 50: the outer plane is 50", "[metrics][plane][outer]") {
@@ -92,7 +90,7 @@ TEST_CASE("a crack leaning back over the tool is followed up to the surface, its
     CHECK(plane["angle_deg"].get<double>() == Approx(80.0).margin(2.5));
     CHECK(plane["outer_widening_per_rise"].get<double>() == Approx(-cot_deg(80.0)).margin(0.05));
     // Measured on the outer side, a crack leaning back reads beyond 90 degrees: 180 - 80.
-    CHECK(plane["boundary_deg"].get<double>() == Approx(100.0).margin(3.0));
+    CHECK(plane["enclosing_deg"].get<double>() == Approx(100.0).margin(3.0));
 }
 
 TEST_CASE("mirrored, a tool leaning over the right reads its crack on the left", "[metrics][plane][outer]") {
@@ -105,7 +103,6 @@ TEST_CASE("mirrored, a tool leaning over the right reads its crack on the left",
     CHECK(plane["angle_deg"].get<double>() == Approx(45.0).margin(1.0));
     CHECK(plane["left_deg"] == plane["angle_deg"]);
     CHECK(plane["outer_widening_per_rise"].get<double>() == Approx(1.0).margin(0.05));
-    CHECK(plane["boundary_deg"].get<double>() == Approx(45.0).margin(2.0));  // on the left, as the crack
 }
 
 TEST_CASE("a curved shank: the plane is the 70 degree crack, not the arc of the shank's face", "[metrics][plane][outer]") {
@@ -131,7 +128,31 @@ TEST_CASE("a curved shank: the plane is the 70 degree crack, not the arc of the 
     const nlohmann::json plane = failure_metrics(in)["failure_plane_angle_deg"][0];
     CHECK(plane["outer_side"] == "right");
     CHECK(plane["angle_deg"].get<double>() == Approx(70.0).margin(1.0));
-    CHECK(plane["boundary_deg"].get<double>() == Approx(70.0).margin(2.5));
+    CHECK(plane["enclosing_deg"].get<double>() == Approx(70.0).margin(2.5));
     // The inner edge follows the arc, whose chord from the tip to the surface is at 45 degrees.
     CHECK(plane["inner_deg"].get<double>() < 60.0);
+}
+
+TEST_CASE("the enclosing plane of a broken wedge is the wedge's crack, on either side and at any lean",
+          "[metrics][plane][outer][enclosing]") {
+    // 30 rows of cells above the tip, as the paper's 30 cm working depth has:
+    // the zone's cells are counted row by row, so a crack that cuts each row's
+    // cells the same way is off by a share of a cell per row, which the 10
+    // rows of the beds above would make several degrees.
+    for (const double side : {1.0, -1.0})
+        for (const double crack_deg : {45.0, 60.0, 75.0, 90.0, 100.0, 110.0}) {
+            CAPTURE(side, crack_deg);
+            MetricsInput in = test::lattice_bed(100, 200);  // 0.40 m deep, 0.80 m wide
+            in.tools = {leaning_tool(60.0, side, 0.35)};
+            // From the tool's outer corner at (0, 0.10), measured on the outer side
+            // (> 90: leaning back over the tool, whose face is at 60 degrees).
+            test::break_where(in, [=](Vec2 p) {
+                const double x = side * p.x, dy = p.y - 0.10;
+                return dy > 0.0 && x < dy * cot_deg(crack_deg) && x > -dy * cot_deg(60.0) - 0.02;
+            });
+            const nlohmann::json plane = failure_metrics(in)["failure_plane_angle_deg"][0];
+            CHECK(plane["outer_side"] == (side > 0 ? "right" : "left"));
+            CHECK(plane["enclosing_deg"].get<double>() == Approx(crack_deg).margin(1.5));
+            CHECK(plane["enclosing_widening_per_rise"].get<double>() == Approx(cot_deg(crack_deg)).margin(0.05));
+        }
 }

@@ -119,15 +119,22 @@ TEST_CASE("a failure zone is outlined along its cell edges and its plane drawn f
     outline.edges_m = zone_edges_m(grid, zone);
     CHECK(outline.edges_m.size() == 10);  // its perimeter: 3 + 3 + 2 + 2 cell edges
 
-    // A plane rising at 45 degrees to the right of a tip at (0.01, -0.04), through four rows.
+    // A plane rising at 45 degrees to the right of a tip at (0.01, -0.04), to the top of four rows.
     metrics::FailurePlane plane;
-    for (int row = 0; row < 4; ++row) plane.right_points_m.push_back({0.015 + 0.01 * row, -0.035 + 0.01 * row});
-    plane.right_deg = plane.angle_deg = 45.0;
-    set_plane(outline, grid, plane, {0.01, -0.04});
+    plane.enclosing_from_m = {0.01, -0.04};
+    plane.angle_is_left = false;
+    plane.enclosing_widening_per_rise = 1.0;
+    plane.enclosing_deg = 45.0;
+    plane.enclosing_top_y_m = 0.0;
+    set_plane(outline, plane);
     REQUIRE(outline.has_plane);
     CHECK(outline.plane_from_m.x == Approx(0.01));
     CHECK(outline.plane_to_m.y == Approx(0.0).margin(1e-12));  // the top of the highest row
     CHECK(outline.plane_to_m.x == Approx(0.05));
+    plane.angle_is_left = true;  // the same plane on a left outer side rises to the left
+    ZoneOutline left;
+    set_plane(left, plane);
+    CHECK(left.plane_to_m.x == Approx(-0.03));
 
     DiscPositions none;
     BinState state;

@@ -58,7 +58,7 @@ TEST_CASE("a mirror-symmetric bed under the paper's two shanks stays symmetric, 
     const auto& planes = m["failure_plane_angle_deg"];
     CHECK(planes[0]["outer_side"] == "right");
     CHECK(planes[1]["outer_side"] == "left");
-    CHECK(planes[0]["boundary_deg"].get<double>() == Approx(planes[1]["boundary_deg"].get<double>()).epsilon(1e-9));
+    CHECK(planes[0]["enclosing_deg"].get<double>() == Approx(planes[1]["enclosing_deg"].get<double>()).epsilon(1e-9));
     CHECK(planes[0]["angle_deg"].get<double>() == Approx(planes[1]["angle_deg"].get<double>()).epsilon(1e-9));
     CHECK(m["failure_zones"][0]["area_m2"] == m["failure_zones"][1]["area_m2"]);
 }
