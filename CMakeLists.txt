@@ -63,6 +63,7 @@ add_library(soilbin_core STATIC
   src/engines/reference/rigid_neighbours.cpp
   src/geometry/rigid_surfaces.cpp
   src/engines/reference/reference_engine.cpp
+  src/engines/plain/plain_engine.cpp
   src/engines/make_engine.cpp
   src/engines/box2d/box2d_engine.cpp
   src/engines/common/disc_loads.cpp
@@ -206,6 +207,8 @@ if(SOILBIN_TESTS)
     tests/engines/reference/pair_incidence_test.cpp
     tests/engines/reference/rigid_neighbours_test.cpp
     tests/engines/reference/mirror_symmetry_test.cpp
+    tests/engines/plain/plain_engine_test.cpp
+    tests/engines/plain/same_bits_test.cpp
     tests/simulation/paper_scenarios_test.cpp
     tests/simulation/float_cases_test.cpp
     tests/cli/cli_test.cpp

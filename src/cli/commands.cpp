@@ -291,7 +291,9 @@ int soilbin_main(int argc, char** argv) {
     Arguments a;
     CLI::App* run = app.add_subcommand("run", "run a scenario and write its results");
     add_run_options(run, a, "results/<scenario name>");
-    run->add_option("--engine", a.engine, "reference (double-precision DEM kernel) or box2d (the Box2D hybrid)");
+    run->add_option("--engine", a.engine,
+                    "reference (the fast double-precision DEM kernel), plain (the same model written plainly: slower, "
+                    "the same bits on one thread) or box2d (the Box2D hybrid)");
     CLI::App* compare = app.add_subcommand("compare", "run a scenario on both engines and compare (exit 1 if they differ)");
     add_run_options(compare, a, "results/<scenario name>-compare");
     compare->add_option("--set-box2d", a.box2d_overrides, "override a key for the box2d run only");
@@ -323,7 +325,7 @@ int soilbin_main(int argc, char** argv) {
     sweep->add_option("--vary", a.vary, "a key and its values: --vary contact.dc=0.001,0.005,0.05 (repeatable)");
     CLI::Option* seeds = sweep->add_option("--seeds", a.seeds, "seeds per grid point: run.seed = 1..N (default 1)");
     sweep->add_option("--jobs", a.jobs, "points run at once, each with --threads")->check(CLI::PositiveNumber);
-    sweep->add_option("--engine", a.engine, "reference or box2d");
+    sweep->add_option("--engine", a.engine, "reference, plain or box2d");
     sweep->add_flag("--yes", a.yes, "run a grid of over 10,000 points");
     sweep->add_flag("--no-pictures", a.no_pictures, "write the tables only: no plots/, no montage.png");
     sweep->add_flag("--list", a.list, "print the points, one a line (index, id, overrides), and run nothing");

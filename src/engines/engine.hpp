@@ -30,7 +30,8 @@ public:
     virtual nlohmann::json details() const { return nlohmann::json::object(); }
 };
 
-// The engines this build knows: "reference" (and "box2d" once it is built).
+// The engines this build knows: "reference" (the fast DEM kernel), "plain"
+// (the same model written plainly, the same bits on one thread) and "box2d".
 std::unique_ptr<Engine> make_engine(std::string_view engine_name, const Scenario& scenario, World world);
 
 }  // namespace soilbin

@@ -1,0 +1,147 @@
+#include "engines/plain/plain_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/rigid_surfaces.hpp"
+#include "scenario/derived.hpp"
+
+namespace soilbin::plain {
+
+PlainEngine::PlainEngine(const Scenario& scenario, World world)
+    : scenario_(scenario),
+      world_(std::move(world)),
+      soil_(soil_law(scenario)),
+      wall_(rigid_law(scenario, scenario.bin.wall_friction_deg)),
+      tool_law_(tool_laws(scenario, world_.tools)),
+      loads_(scenario.contact.damping == DampingScheme::implicit_per_disc) {
+    const Discs& d = world_.discs;
+    for (const double r : d.r_m) largest_radius_m_ = std::max(largest_radius_m_, r);
+    for (std::size_t b = 0; b < world_.bonds.size(); ++b) {
+        const auto bond = static_cast<std::int32_t>(b);
+        const std::int32_t i = world_.bonds.first(bond), j = world_.bonds.second(bond);
+        const std::uint64_t pair = key(std::min(i, j), std::max(i, j));
+        bond_of_[pair] = bond;
+        pair_es_[pair] = world_.bonds.shear_spring_N(bond);  // the friction spring it was bonded with
+    }
+    wall_es_.assign(kWallCount, std::vector<double>(d.size(), 0.0));
+    tool_es_.assign(world_.tools.size(), std::vector<double>(d.size(), 0.0));
+    start_tool_velocities(world_, scenario.run.dt_s);
+}
+
+void PlainEngine::step() {
+    Discs& d = world_.discs;
+    const double dt = scenario_.run.dt_s;
+    const std::size_t n = d.size();
+    loads_.begin_step(d);
+    clear_tool_loads(world_);
+    loads_.add_body_loads(d, scenario_.run.gravity_m_per_s2, scenario_.run.global_damping_per_s);
+
+    // Pairs: a pair's spring lives on while it is non-zero (a pair apart has none).
+    std::unordered_map<std::uint64_t, double> next_es;
+    std::size_t touching = 0;
+    const std::vector<std::vector<std::int32_t>> pairs = candidate_pairs();
+    for (std::size_t a = 0; a < n; ++a) {
+        const auto i = static_cast<std::int32_t>(a);
+        for (const std::int32_t j : pairs[a]) {
+            const std::uint64_t pair = key(i, j);
+            const auto bond = bond_of_.find(pair);
+            const auto spring = pair_es_.find(pair);
+            double es = spring == pair_es_.end() ? 0.0 : spring->second;
+            touching += loads_.add_disc_pair(soil_, d, world_.bonds, i, j, bond == bond_of_.end() ? -1 : bond->second,
+                                             es, world_.time_s, dt);
+            if (es != 0.0 || std::signbit(es)) next_es.emplace(pair, es);
+        }
+    }
+    pair_es_.swap(next_es);
+
+    // Walls, then tools; a surface the disc does not reach clears its spring.
+    for (std::size_t k = 0; k < n; ++k) {
+        const auto walls = wall_surfaces(scenario_.bin, d.position(k));
+        for (int w = 0; w < kWallCount; ++w) {
+            if (walls[w].gap_m >= d.r_m[k]) wall_es_[w][k] = 0.0;
+            else loads_.add_rigid(wall_, d, k, walls[w], Vec2{}, wall_es_[w][k], dt);
+        }
+    }
+    std::size_t tool_contacts = 0;
+    for (std::size_t t = 0; t < world_.tools.size(); ++t) {
+        Tool& tool = world_.tools[t];
+        const Box box = tool_box(tool);
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::optional<SurfaceContact> c =
+                box.near(d.position(k), d.r_m[k]) ? tool_surface(tool, d.position(k), d.r_m[k]) : std::nullopt;
+            if (!c) {
+                tool_es_[t][k] = 0.0;
+                continue;
+            }
+            loads_.add_tool_contact(tool_law_[t], d, k, tool, *c, tool_es_[t][k], dt);
+            ++tool_contacts;
+        }
+    }
+
+    // The semi-implicit update; a prescribed disc keeps its velocity.
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!d.prescribed[k]) {
+            const bonds::VelocityIncrement du = loads_.increment(d, k, dt);
+            d.vx_m_per_s[k] += du.dvx_m_per_s;
+            d.vy_m_per_s[k] += du.dvy_m_per_s;
+            d.w_rad_per_s[k] += du.dw_rad_per_s;
+        }
+        d.x_m[k] += dt * d.vx_m_per_s[k];
+        d.y_m[k] += dt * d.vy_m_per_s[k];
+        d.angle_rad[k] += dt * d.w_rad_per_s[k];
+    }
+    if (keeps_disc_loads_) loads_.publish(d);
+    world_.touching_pairs = touching;
+    world_.tool_contacts = tool_contacts;
+    advance_tools_and_clock(world_, dt, false);
+}
+
+std::vector<std::vector<std::int32_t>> PlainEngine::candidate_pairs() const {
+    const Discs& d = world_.discs;
+    const std::size_t n = d.size();
+    const double cell = 2.0 * largest_radius_m_;
+    auto cell_of = [&](std::size_t k) {
+        return std::pair<std::int64_t, std::int64_t>{static_cast<std::int64_t>(std::floor(d.x_m[k] / cell)),
+                                                     static_cast<std::int64_t>(std::floor(d.y_m[k] / cell))};
+    };
+    auto cell_key = [](std::int64_t cx, std::int64_t cy) {
+        return static_cast<std::uint64_t>(cx + (std::int64_t{1} << 31)) << 32 |
+               static_cast<std::uint32_t>(cy + (std::int64_t{1} << 31));
+    };
+    std::unordered_map<std::uint64_t, std::vector<std::int32_t>> cells;
+    std::vector<bool> placed(n, false);
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!std::isfinite(d.x_m[k]) || !std::isfinite(d.y_m[k])) continue;  // lost: touches nothing
+        const auto [cx, cy] = cell_of(k);
+        cells[cell_key(cx, cy)].push_back(static_cast<std::int32_t>(k));
+        placed[k] = true;
+    }
+    std::vector<std::vector<std::int32_t>> pairs(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!placed[k]) continue;
+        const auto [cx, cy] = cell_of(k);
+        for (std::int64_t y = cy - 1; y <= cy + 1; ++y)
+            for (std::int64_t x = cx - 1; x <= cx + 1; ++x) {
+                const auto found = cells.find(cell_key(x, y));
+                if (found == cells.end()) continue;
+                for (const std::int32_t j : found->second)
+                    if (static_cast<std::size_t>(j) > k) pairs[k].push_back(j);
+            }
+    }
+    for (const auto& [pair, bond] : bond_of_)
+        if (world_.bonds.intact(bond)) pairs[pair >> 32].push_back(static_cast<std::int32_t>(pair & 0xffffffffu));
+    for (auto& js : pairs) {
+        std::sort(js.begin(), js.end());
+        js.erase(std::unique(js.begin(), js.end()), js.end());
+    }
+    return pairs;
+}
+
+nlohmann::json PlainEngine::details() const {
+    return {{"pair_search", "cells one largest diameter wide, found anew each step"},
+            {"damping_scheme", scenario_.contact.damping == DampingScheme::implicit_per_disc ? "implicit_per_disc"
+                                                                                               : "explicit_paper"}};
+}
+
+}  // namespace soilbin::plain
