@@ -18,6 +18,9 @@ option(SOILBIN_TESTS "Build the Catch2 test suite" ON)
 # and make test build where they run). Results do not change with it: FMA
 # contraction stays off below, and nothing is reassociated.
 option(SOILBIN_NATIVE "Optimise the kernels for the building machine's CPU (-march=native)" ON)
+# Another CPU to build the kernels for (as -march takes it, e.g. skylake-avx512),
+# with SOILBIN_NATIVE on: to compile a vector path this machine cannot run.
+set(SOILBIN_KERNEL_ARCH "native" CACHE STRING "the -march of the kernels' files when SOILBIN_NATIVE is on")
 option(SOILBIN_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
 find_package(box2d 2.4 REQUIRED)
@@ -133,9 +136,39 @@ set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -f
 # docs/performance.md), with the same bits (lane by lane, the same scalar
 # operations).
 if(SOILBIN_NATIVE)
-  set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -march=native
+  set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -march=${SOILBIN_KERNEL_ARCH}
                -mprefer-vector-width=512)
 endif()
+# The kernels' feature switches, one answer for all their files, set here and
+# not by whichever header a file happens to include first:
+# SOILBIN_GATHER6 (engines/reference/record_rows.hpp) needs AVX-512 F and DQ
+# where the kernels are built, and SOILBIN_PAIR_SUMS_AVX512 also VL.
+include(CheckCXXSourceCompiles)
+set(soilbin_gather6 0)
+set(soilbin_pair_sums_avx512 0)
+if(SOILBIN_NATIVE)
+  set(CMAKE_REQUIRED_FLAGS "-march=${SOILBIN_KERNEL_ARCH}")
+  string(MAKE_C_IDENTIFIER "${SOILBIN_KERNEL_ARCH}" soilbin_arch_id)
+  check_cxx_source_compiles("#if !defined(__AVX512F__) || !defined(__AVX512DQ__)
+#error no AVX-512 F and DQ
+#endif
+int main() { return 0; }" SOILBIN_KERNELS_HAVE_AVX512DQ_${soilbin_arch_id})
+  check_cxx_source_compiles("#if !defined(__AVX512F__) || !defined(__AVX512DQ__) || !defined(__AVX512VL__)
+#error no AVX-512 F, DQ and VL
+#endif
+int main() { return 0; }" SOILBIN_KERNELS_HAVE_AVX512VL_${soilbin_arch_id})
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(SOILBIN_KERNELS_HAVE_AVX512DQ_${soilbin_arch_id})
+    set(soilbin_gather6 1)
+  endif()
+  if(SOILBIN_KERNELS_HAVE_AVX512VL_${soilbin_arch_id})
+    set(soilbin_pair_sums_avx512 1)
+  endif()
+endif()
+set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_DEFINITIONS
+             SOILBIN_GATHER6=${soilbin_gather6} SOILBIN_PAIR_SUMS_AVX512=${soilbin_pair_sums_avx512})
+message(STATUS "soilbin kernels: -march=${SOILBIN_KERNEL_ARCH} (SOILBIN_NATIVE=${SOILBIN_NATIVE}), "
+               "SOILBIN_GATHER6=${soilbin_gather6}, SOILBIN_PAIR_SUMS_AVX512=${soilbin_pair_sums_avx512}")
 # The viewer's page (src/viewer/page/) compiled in as string constants; editing
 # a page file re-runs CMake, which regenerates the header.
 set(SOILBIN_PAGE_DIR ${PROJECT_SOURCE_DIR}/src/viewer/page)

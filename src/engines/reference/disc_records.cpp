@@ -8,7 +8,7 @@ void copy_disc_records(const Discs& d, std::size_t first, std::size_t end, DiscR
     const DiscFieldArrays arrays(d);
     const double* const* fields = arrays.field;
     std::size_t k = first;
-#if defined(SOILBIN_GATHER6)
+#if SOILBIN_GATHER6
     // Eight at a time: one load per field, turned round into eight records.
     for (; k + 8 <= end; k += 8) {
         __m512d in[kDiscFields];

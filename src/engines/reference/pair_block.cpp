@@ -39,7 +39,7 @@ using TileRows = double[kPairRows][PairBlock::kTile];
 // The rows of pairs [q0, q0 + 8), of discs i8[l] and j8[l], from their records.
 [[gnu::always_inline]] inline void load_pair_rows(const DiscRecords& records, const std::int32_t i8[8],
                                                   const std::int32_t j8[8], TileRows& rows, std::size_t q0) {
-#if defined(SOILBIN_GATHER6)
+#if SOILBIN_GATHER6
     const double *rec_i[8], *rec_j[8];
     for (int l = 0; l < 8; ++l) {
         rec_i[l] = records[static_cast<std::size_t>(i8[l])].field;
@@ -147,7 +147,7 @@ template <bool ReachesPast>
 // The tile's m pairs' forces into the ring's records from `slot` on (no wrap within).
 void store_pair_records(const PairBlock& block, std::size_t m, PairRing& ring, std::size_t slot) {
     std::size_t q = 0;
-#if defined(SOILBIN_GATHER6)
+#if SOILBIN_GATHER6
     for (; q + 8 <= m; q += 8) {
         __m512d in[kPairFields];
         for (int f = 0; f < kPairFields; ++f) in[f] = _mm512_load_pd(block.forces[f] + q);

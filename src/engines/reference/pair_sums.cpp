@@ -3,12 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#if defined(__AVX512F__) && defined(__AVX512VL__)
-#include "engines/reference/record_rows.hpp"  // immintrin.h, its GCC warnings silenced
-#endif
-#if defined(SOILBIN_GATHER6) && defined(__AVX512VL__)
-#define SOILBIN_PAIR_SUMS_AVX512 1
-#endif
+#include "engines/reference/record_rows.hpp"  // the feature switches; immintrin.h, its GCC warnings silenced
 
 namespace soilbin::reference {
 
@@ -77,7 +72,7 @@ void add_disc_pairs(const PairIncidence& incidence, const PairRing& ring, double
     loads.set(k, sum);
 }
 
-#if defined(SOILBIN_PAIR_SUMS_AVX512)
+#if SOILBIN_PAIR_SUMS_AVX512
 inline __m512d flip_sign(__m512d a, __mmask8 where) {
     const __m512i sign = _mm512_set1_epi64(static_cast<long long>(0x8000000000000000ull));
     const __m512i bits = _mm512_castpd_si512(a);
@@ -145,7 +140,7 @@ void add_group_pairs(const PairIncidence& incidence, const PairRing& ring, const
 template <bool Implicit>
 void add_pair_sums(const PairIncidence& incidence, const PairRing& ring, const double* r_m, std::size_t first,
                    std::size_t end, BlockLoads& loads) {
-#if defined(SOILBIN_PAIR_SUMS_AVX512)
+#if SOILBIN_PAIR_SUMS_AVX512
     for (std::size_t g = first / kLanes; g * kLanes < end; ++g) {
         const std::size_t lo = std::max(first, g * kLanes), hi = std::min(end, (g + 1) * kLanes);
         const auto lanes = static_cast<__mmask8>(((1u << (hi - lo)) - 1) << (lo - g * kLanes));

@@ -2,6 +2,13 @@
 // Six fields of eight 64-byte records turned round (AVX-512 only): how the
 // kernel moves between a disc's or a pair's fields side by side and one field
 // of eight discs or pairs side by side, with no arithmetic on the numbers.
+#if !defined(SOILBIN_GATHER6) || !defined(SOILBIN_PAIR_SUMS_AVX512)
+#error "the kernels' feature switches come from CMakeLists.txt, for the kernels' files alone"
+#elif SOILBIN_GATHER6 && !(defined(__AVX512F__) && defined(__AVX512DQ__))
+#error "SOILBIN_GATHER6 needs AVX-512 F and DQ where the kernels are built"
+#elif SOILBIN_PAIR_SUMS_AVX512 && !(SOILBIN_GATHER6 && defined(__AVX512VL__))
+#error "SOILBIN_PAIR_SUMS_AVX512 needs SOILBIN_GATHER6 and AVX-512 VL"
+#endif
 #if defined(__AVX512F__)
 // GCC 12's AVX-512 header warns about its own deliberately undefined
 // operands once they are inlined (GCC bug 105593).
@@ -13,8 +20,7 @@
 
 namespace soilbin::reference {
 
-#if defined(__AVX512DQ__)  // the 128-bit inserts and extracts
-#define SOILBIN_GATHER6 1
+#if SOILBIN_GATHER6  // the 128-bit inserts and extracts of AVX-512 DQ
 // Fields 0-5 of eight 64-byte records (rec[l] points at record l's first
 // field) side by side: out[f][l] = rec[l][f]. The records' halves are put
 // together by the loads (an insert from memory runs on either vector port),
