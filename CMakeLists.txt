@@ -131,10 +131,9 @@ set(SOILBIN_KERNEL_SOURCES src/engines/reference/reference_engine.cpp src/engine
     src/engines/reference/rigid_neighbours.cpp src/engines/common/disc_loads.cpp)
 set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno)
 # GCC tunes recent Intel and AMD CPUs to vectorise with 256-bit registers
-# even where they have AVX-512; with 512 the kernels' loops over pairs and
-# discs ran about 1.1 times as fast on one thread and 1.2 on two (Intel Xeon,
-# docs/performance.md), with the same bits (lane by lane, the same scalar
-# operations).
+# even where they have AVX-512; the kernels' loops over pairs and discs ask
+# for 512, with the same bits (lane by lane, the same scalar operations;
+# docs/reference-kernel.md).
 if(SOILBIN_NATIVE)
   set_property(SOURCE ${SOILBIN_KERNEL_SOURCES} APPEND PROPERTY COMPILE_OPTIONS -march=${SOILBIN_KERNEL_ARCH}
                -mprefer-vector-width=512)

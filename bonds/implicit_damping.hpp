@@ -21,26 +21,11 @@
 
 namespace soilbin::bonds {
 
-// Symmetric 3x3 over (vx, vy, w), units N s/m, N s and N m s.
+// Symmetric 3x3 over (vx, vy, w), units N s/m, N s and N m s; each contact's
+// terms are added by add_pair_side (pair_side_load.hpp).
 struct DampingMatrix {
     double xx = 0, xy = 0, yy = 0, xw = 0, yw = 0, ww = 0;
 };
-
-inline void add_normal_dashpot(DampingMatrix& d, Vec2 n, double c_Ns_per_m) {
-    d.xx += c_Ns_per_m * n.x * n.x;
-    d.xy += c_Ns_per_m * n.x * n.y;
-    d.yy += c_Ns_per_m * n.y * n.y;
-}
-
-// lever_m is +r_i for disc i of a pair and -r_j for disc j (see contact_law.hpp).
-inline void add_tangential_dashpot(DampingMatrix& d, Vec2 t, double lever_m, double c_Ns_per_m) {
-    d.xx += c_Ns_per_m * t.x * t.x;
-    d.xy += c_Ns_per_m * t.x * t.y;
-    d.yy += c_Ns_per_m * t.y * t.y;
-    d.xw += c_Ns_per_m * t.x * lever_m;
-    d.yw += c_Ns_per_m * t.y * lever_m;
-    d.ww += c_Ns_per_m * lever_m * lever_m;
-}
 
 struct VelocityIncrement {
     double dvx_m_per_s = 0, dvy_m_per_s = 0, dw_rad_per_s = 0;

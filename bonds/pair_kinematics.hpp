@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "bonds/contact_law.hpp"
+#include "bonds/pair_side_load.hpp"
 #include "geometry/vec2.hpp"
 
 namespace soilbin::bonds {
@@ -74,7 +75,7 @@ struct PairLoad {
 
 inline PairLoad pair_load(const ContactFrame& frame, const PairForce& f, double ri, double rj) {
     PairLoad load;
-    load.force_on_i_N = f.fs_N * frame.t - f.fn_N * frame.n;
+    force_on_first(frame.n.x, frame.n.y, f.fn_N, f.fs_N, load.force_on_i_N.x, load.force_on_i_N.y);
     load.torque_i_Nm = ri * f.fs_N;
     load.torque_j_Nm = rj * f.fs_N;
     return load;

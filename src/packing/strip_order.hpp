@@ -4,7 +4,7 @@
 // up. A disc's neighbours then lie within about one strip's count of discs of
 // it in number, instead of a whole row of the bin, so that the reference
 // kernel's window of recent discs and pairs (engines/reference/disc_ring.hpp)
-// stays in the fastest cache (docs/performance.md). The numbering is only an
+// stays in the fastest cache (docs/reference-kernel.md). The numbering is only an
 // order: the physics is the same, but each disc's sum takes its pairs in the
 // order of its neighbours' numbers, so the last bits of a run depend on it.
 #include "state/world.hpp"

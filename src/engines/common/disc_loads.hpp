@@ -9,6 +9,7 @@
 #include "bonds/contact_law.hpp"
 #include "bonds/implicit_damping.hpp"
 #include "bonds/pair_kinematics.hpp"
+#include "bonds/pair_side_load.hpp"
 #include "geometry/rigid_surfaces.hpp"
 #include "state/world.hpp"
 
@@ -36,19 +37,6 @@ inline void add_body_load(LoadSum& s, double m_kg, double inertia_kgm2, Vec2 v_m
     }
 }
 
-// One contact's share of a disc's load; lever_m is +r for disc i of a pair and
-// -r for disc j (bonds/implicit_damping.hpp).
-inline void add_contact_load(LoadSum& s, bool implicit, Vec2 n, double cn_Ns_per_m, double cs_Ns_per_m,
-                             Vec2 force_N, double torque_Nm, double lever_m) {
-    s.fx_N += force_N.x;
-    s.fy_N += force_N.y;
-    s.torque_Nm += torque_Nm;
-    if (implicit) {
-        bonds::add_normal_dashpot(s.damping, n, cn_Ns_per_m);
-        bonds::add_tangential_dashpot(s.damping, perp(n), lever_m, cs_Ns_per_m);
-    }
-}
-
 // What the law gives for one contact: its frame, the scalar forces, and the load on body i.
 struct ContactOutcome {
     bonds::ContactFrame frame;
@@ -57,40 +45,19 @@ struct ContactOutcome {
     bool touching = false;  // overlap > 0
 };
 
-// A rigid contact's outcome (a wall or a tool as body j) into disc i's sum, lever +r_m.
+// A rigid contact's outcome (a wall or a tool as body j) into disc i's sum.
 inline void add_rigid_outcome(LoadSum& s, bool implicit, const ContactOutcome& c, double r_m) {
-    add_contact_load(s, implicit, c.frame.n, c.force.cn_Ns_per_m, c.force.cs_Ns_per_m, c.load.force_on_i_N,
-                     c.load.torque_i_Nm, r_m);
+    bonds::add_pair_side(s, c.frame.n.x, c.frame.n.y, c.force.fn_N, c.force.fs_N, c.force.cn_Ns_per_m,
+                         c.force.cs_Ns_per_m, r_m, false, implicit);
 }
 
-// A disc pair's load on both discs: what add_contact_load adds to each (disc j
-// with the opposite force and the lever -r_j), with the dashpot products formed
-// once for the two. Every sum gets the same terms in the same order, so the
-// bits are those of two add_contact_load calls.
+// A disc pair's outcome into both discs' sums.
 inline void add_pair_load(LoadSum& si, LoadSum& sj, bool implicit, const ContactOutcome& c, double ri_m,
                           double rj_m) {
-    const Vec2 f = c.load.force_on_i_N;
-    si.fx_N += f.x;
-    si.fy_N += f.y;
-    si.torque_Nm += c.load.torque_i_Nm;
-    sj.fx_N -= f.x;
-    sj.fy_N -= f.y;
-    sj.torque_Nm += c.load.torque_j_Nm;
-    if (!implicit) return;
-    const Vec2 n = c.frame.n, t = c.frame.t;
-    const double cn = c.force.cn_Ns_per_m, cs = c.force.cs_Ns_per_m;
-    // bonds::add_normal_dashpot, then bonds::add_tangential_dashpot, term by term.
-    const double nxx = cn * n.x * n.x, nxy = cn * n.x * n.y, nyy = cn * n.y * n.y;
-    const double txx = cs * t.x * t.x, txy = cs * t.x * t.y, tyy = cs * t.y * t.y;
-    const double ctx = cs * t.x, cty = cs * t.y;
-    bonds::DampingMatrix& di = si.damping;
-    bonds::DampingMatrix& dj = sj.damping;
-    di.xx += nxx, di.xy += nxy, di.yy += nyy;
-    dj.xx += nxx, dj.xy += nxy, dj.yy += nyy;
-    di.xx += txx, di.xy += txy, di.yy += tyy;
-    dj.xx += txx, dj.xy += txy, dj.yy += tyy;
-    di.xw += ctx * ri_m, di.yw += cty * ri_m, di.ww += cs * ri_m * ri_m;
-    dj.xw -= ctx * rj_m, dj.yw -= cty * rj_m, dj.ww += cs * rj_m * rj_m;  // lever -r_j
+    const Vec2 n = c.frame.n;
+    const bonds::PairForce& f = c.force;
+    bonds::add_pair_side(si, n.x, n.y, f.fn_N, f.fs_N, f.cn_Ns_per_m, f.cs_Ns_per_m, ri_m, false, implicit);
+    bonds::add_pair_side(sj, n.x, n.y, f.fn_N, f.fs_N, f.cn_Ns_per_m, f.cs_Ns_per_m, rj_m, true, implicit);
 }
 
 // Whether a disc pair (centres dist_sq_m2 apart, squared) has a force this

@@ -48,26 +48,13 @@ namespace {
 
 constexpr std::size_t kLanes = PairIncidence::kLanes;
 
-// Disc k's pairs, one after the other: add_pair_load's terms for its side of each.
+// Disc k's pairs, one after the other, its side of each (bonds/pair_side_load.hpp).
 template <bool Implicit>
 void add_disc_pairs(const PairIncidence& incidence, const PairRing& ring, double r, std::size_t k, BlockLoads& loads) {
     LoadSum sum = loads.get(k);
-    bonds::DampingMatrix& m = sum.damping;
     incidence.for_each_pair(k, [&](std::size_t slot, bool second) {
         const double* f = ring[slot].field;
-        const double nx = f[kNx], ny = f[kNy], fn = f[kFn], fs = f[kFs];
-        const double tx = -ny, ty = nx;  // perp(n)
-        const double fx = fs * tx - fn * nx, fy = fs * ty - fn * ny;  // bonds::pair_load's force on i
-        sum.fx_N += second ? -fx : fx;
-        sum.fy_N += second ? -fy : fy;
-        sum.torque_Nm += r * fs;
-        if (!Implicit) return;
-        const double cn = f[kCn], cs = f[kCs];
-        const double cnx = cn * nx, cny = cn * ny, ctx = cs * tx, cty = cs * ty;
-        const double lever = second ? -r : r;
-        m.xx += cnx * nx, m.xy += cnx * ny, m.yy += cny * ny;
-        m.xx += ctx * tx, m.xy += ctx * ty, m.yy += cty * ty;
-        m.xw += ctx * lever, m.yw += cty * lever, m.ww += cs * lever * lever;
+        bonds::add_pair_side(sum, f[kNx], f[kNy], f[kFn], f[kFs], f[kCn], f[kCs], r, second, Implicit);
     });
     loads.set(k, sum);
 }
@@ -79,16 +66,34 @@ inline __m512d flip_sign(__m512d a, __mmask8 where) {
     return _mm512_castsi512_pd(_mm512_mask_xor_epi64(bits, where, bits, sign));
 }
 
-// Group g's discs in `lanes` at once: add_disc_pairs lane by lane.
+// Eight discs' values side by side, for bonds::add_pair_side: each operator
+// is the double's, lane by lane.
+struct Lanes {
+    __m512d v;
+};
+inline Lanes operator+(Lanes a, Lanes b) { return {_mm512_add_pd(a.v, b.v)}; }
+inline Lanes operator-(Lanes a, Lanes b) { return {_mm512_sub_pd(a.v, b.v)}; }
+inline Lanes operator*(Lanes a, Lanes b) { return {_mm512_mul_pd(a.v, b.v)}; }
+inline Lanes operator-(Lanes a) { return {flip_sign(a.v, 0xff)}; }
+inline Lanes negated_where(Lanes a, __mmask8 where) { return {flip_sign(a.v, where)}; }
+
+struct LaneSums {
+    Lanes fx_N, fy_N, torque_Nm;
+    struct {
+        Lanes xx, xy, yy, xw, yw, ww;
+    } damping;
+};
+
+// Group g's discs in `lanes` at once: add_disc_pairs lane by lane. (Inlined,
+// as GCC does by itself when the sums are written out in intrinsics.)
 template <bool Implicit>
-void add_group_pairs(const PairIncidence& incidence, const PairRing& ring, const double* r_m, std::size_t g,
+[[gnu::always_inline]] inline void add_group_pairs(const PairIncidence& incidence, const PairRing& ring, const double* r_m, std::size_t g,
                      __mmask8 lanes, BlockLoads& loads) {
     const std::size_t o = g * kLanes - loads.base;
-    const __m512d r = _mm512_maskz_loadu_pd(lanes, r_m + g * kLanes);
-    __m512d fx = _mm512_load_pd(loads.fx_N + o), fy = _mm512_load_pd(loads.fy_N + o);
-    __m512d torque = _mm512_load_pd(loads.torque_Nm + o);
-    __m512d xx = _mm512_load_pd(loads.xx + o), xy = _mm512_load_pd(loads.xy + o), yy = _mm512_load_pd(loads.yy + o);
-    __m512d xw = _mm512_load_pd(loads.xw + o), yw = _mm512_load_pd(loads.yw + o), ww = _mm512_load_pd(loads.ww + o);
+    const Lanes r{_mm512_maskz_loadu_pd(lanes, r_m + g * kLanes)};
+    LaneSums s{{_mm512_load_pd(loads.fx_N + o)}, {_mm512_load_pd(loads.fy_N + o)}, {_mm512_load_pd(loads.torque_Nm + o)},
+               {{_mm512_load_pd(loads.xx + o)}, {_mm512_load_pd(loads.xy + o)}, {_mm512_load_pd(loads.yy + o)},
+                {_mm512_load_pd(loads.xw + o)}, {_mm512_load_pd(loads.yw + o)}, {_mm512_load_pd(loads.ww + o)}}};
     // Each row's slots (incidence), padded with the slot that stays zero;
     // lanes outside the block read a pair of theirs, and are not stored.
     const std::size_t d0 = g * kLanes;
@@ -102,38 +107,19 @@ void add_group_pairs(const PairIncidence& incidence, const PairRing& ring, const
         for (std::size_t l = 0; l < kLanes; ++l) rec[l] = ring[static_cast<std::size_t>(slots[l])].field;
         __m512d f[kPairFields];
         gather6(rec, f);
-        const __m512d nx = f[kNx], ny = f[kNy], fn = f[kFn], fs = f[kFs];
-        const __m512d tx = flip_sign(ny, 0xff), ty = nx;
-        const __m512d fxi = _mm512_sub_pd(_mm512_mul_pd(fs, tx), _mm512_mul_pd(fn, nx));
-        const __m512d fyi = _mm512_sub_pd(_mm512_mul_pd(fs, ty), _mm512_mul_pd(fn, ny));
-        fx = _mm512_add_pd(fx, flip_sign(fxi, second));
-        fy = _mm512_add_pd(fy, flip_sign(fyi, second));
-        torque = _mm512_add_pd(torque, _mm512_mul_pd(r, fs));
-        if (!Implicit) continue;
-        const __m512d cn = f[kCn], cs = f[kCs];
-        const __m512d cnx = _mm512_mul_pd(cn, nx), cny = _mm512_mul_pd(cn, ny);
-        const __m512d ctx = _mm512_mul_pd(cs, tx), cty = _mm512_mul_pd(cs, ty);
-        const __m512d lever = flip_sign(r, second);
-        xx = _mm512_add_pd(xx, _mm512_mul_pd(cnx, nx));
-        xy = _mm512_add_pd(xy, _mm512_mul_pd(cnx, ny));
-        yy = _mm512_add_pd(yy, _mm512_mul_pd(cny, ny));
-        xx = _mm512_add_pd(xx, _mm512_mul_pd(ctx, tx));
-        xy = _mm512_add_pd(xy, _mm512_mul_pd(ctx, ty));
-        yy = _mm512_add_pd(yy, _mm512_mul_pd(cty, ty));
-        xw = _mm512_add_pd(xw, _mm512_mul_pd(ctx, lever));
-        yw = _mm512_add_pd(yw, _mm512_mul_pd(cty, lever));
-        ww = _mm512_add_pd(ww, _mm512_mul_pd(_mm512_mul_pd(cs, lever), lever));
+        bonds::add_pair_side(s, Lanes{f[kNx]}, Lanes{f[kNy]}, Lanes{f[kFn]}, Lanes{f[kFs]}, Lanes{f[kCn]},
+                             Lanes{f[kCs]}, r, second, Implicit);
     }
-    _mm512_mask_storeu_pd(loads.fx_N + o, lanes, fx);
-    _mm512_mask_storeu_pd(loads.fy_N + o, lanes, fy);
-    _mm512_mask_storeu_pd(loads.torque_Nm + o, lanes, torque);
+    _mm512_mask_storeu_pd(loads.fx_N + o, lanes, s.fx_N.v);
+    _mm512_mask_storeu_pd(loads.fy_N + o, lanes, s.fy_N.v);
+    _mm512_mask_storeu_pd(loads.torque_Nm + o, lanes, s.torque_Nm.v);
     if (!Implicit) return;
-    _mm512_mask_storeu_pd(loads.xx + o, lanes, xx);
-    _mm512_mask_storeu_pd(loads.xy + o, lanes, xy);
-    _mm512_mask_storeu_pd(loads.yy + o, lanes, yy);
-    _mm512_mask_storeu_pd(loads.xw + o, lanes, xw);
-    _mm512_mask_storeu_pd(loads.yw + o, lanes, yw);
-    _mm512_mask_storeu_pd(loads.ww + o, lanes, ww);
+    _mm512_mask_storeu_pd(loads.xx + o, lanes, s.damping.xx.v);
+    _mm512_mask_storeu_pd(loads.xy + o, lanes, s.damping.xy.v);
+    _mm512_mask_storeu_pd(loads.yy + o, lanes, s.damping.yy.v);
+    _mm512_mask_storeu_pd(loads.xw + o, lanes, s.damping.xw.v);
+    _mm512_mask_storeu_pd(loads.yw + o, lanes, s.damping.yw.v);
+    _mm512_mask_storeu_pd(loads.ww + o, lanes, s.damping.ww.v);
 }
 #endif
 

@@ -31,9 +31,8 @@ inline void wait_a_turn(std::uint64_t& turns) {
 constexpr std::size_t kMoveBlock = BlockLoads::kDiscs;
 
 // Verlet skin: half the smallest diameter. The results do not depend on it (a
-// test). On the paper bed this lists 3% more pairs than half this skin and
-// rebuilds half as often; one and a half times it lists the next-nearest
-// neighbours too, 50% more pairs (docs/performance.md).
+// test): a thinner skin rebuilds more often, a thicker one lists the
+// next-nearest neighbours too.
 double skin_for(const Discs& discs) {
     if (discs.size() == 0) return 1e-3;
     return *std::min_element(discs.r_m.begin(), discs.r_m.end());

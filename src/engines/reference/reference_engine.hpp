@@ -12,7 +12,7 @@
 // and moves. Every disc's sum runs in the order of a
 // plain serial loop (body, pairs by the other disc's index, walls, tools), and
 // no two threads write the same number, so a run gives the same bits on any
-// number of threads (docs/performance.md).
+// number of threads (docs/reference-kernel.md).
 #include <atomic>
 #include <memory>
 #include <vector>
@@ -41,7 +41,7 @@ public:
     const World& world() const override { return world_; }
     nlohmann::json details() const override;
     // Writing the loads out is a stream of its own through memory, skipped
-    // where not kept: 1.7% of a paper step, 17% of the 52k scaling bin's.
+    // where not kept.
     void keep_disc_loads(bool keep) override { keeps_disc_loads_ = keep; }
 
     // Settling controls (simulation/prepare_packing.cpp): viscous damping to

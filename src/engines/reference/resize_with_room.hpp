@@ -1,7 +1,7 @@
 #pragma once
 // Sizes a rebuild's array with room to spare. The counts change a little at
 // every rebuild; an array moved to fresh memory each time it grows pays page
-// faults: about half of the intact flags' step of a rebuild (docs/performance.md).
+// faults at every rebuild.
 #include <vector>
 
 namespace soilbin::reference {

@@ -151,3 +151,25 @@ TEST_CASE("a step that does not keep the discs' loads moves them bit for bit as 
     REQUIRE(keeping.world().bonds.broken_total() > 0);
     require_same_state(sampling.world(), keeping.world());
 }
+
+// The other switches of the law and the update: the linear normal joint and
+// the paper's explicit dashpots (no implicit terms summed; at a step they are
+// stable at), each bit for bit.
+TEST_CASE("with the linear joints or the explicit dashpots the kernel still steps bit for bit as the plain engine",
+          "[reference]") {
+    omp_set_num_threads(2);
+    for (const std::vector<std::string>& overrides :
+         {std::vector<std::string>{"contact.joints=linear"}, std::vector<std::string>{"contact.damping=explicit", "run.dt_s=2e-5"}}) {
+        INFO(overrides.front());
+        const Scenario s = load_scenario(std::string(SOILBIN_SOURCE_DIR) + "/scenarios/tests/small-bin.toml", overrides);
+        reference::ReferenceEngine engine(s, bonded_bed());
+        plain::PlainEngine plain(s, bonded_bed());
+        for (int k = 0; k < kSteps; ++k) {
+            engine.step();
+            plain.step();
+        }
+        REQUIRE(engine.world().bonds.broken_total() > 0);
+        require_same_state(engine.world(), plain.world());
+    }
+    omp_set_num_threads(1);
+}
