@@ -285,6 +285,15 @@ if(SOILBIN_TESTS)
     SOILBIN_BINARY="$<TARGET_FILE:soilbin>")
   add_dependencies(soilbin_tests soilbin)
   catch_discover_tests(soilbin_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The layout of .clang-format, where clang-format 14 is installed (make deps installs it;
+  # other versions lay some lines out otherwise).
+  find_program(SOILBIN_CLANG_FORMAT NAMES clang-format-14)
+  if(SOILBIN_CLANG_FORMAT)
+    add_test(NAME every_cpp_file_follows_clang_format
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/format_check.sh ${SOILBIN_CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
+  else()
+    message(STATUS "soilbin tests: clang-format-14 not found, so the layout is not checked (install clang-format-14)")
+  endif()
 
   # The viewer in a real headless Chromium (tests/viewer/, docs/viewer.md).
   # Registered whether or not node, chromium and playwright-core are present,

@@ -18,6 +18,9 @@
 
 namespace soilbin::bonds {
 
+// The law reads as a table, each line beside its equation: kept as laid out.
+// clang-format off
+
 struct LawParams {
     double kn_N_per_m = 0.0;      // k_np, compression (eq. 2)
     double kt_N_per_m = 0.0;      // k_t, tension (eq. 3)
@@ -165,5 +168,7 @@ inline PairForce pair_force(const LawParams& p, const PairKinematics& k, double 
                             bool& intact) {
     return intact ? bonded_pair(p, k, dt_s, es_N, intact) : frictional_contact(p, k, dt_s, es_N);
 }
+
+// clang-format on
 
 }  // namespace soilbin::bonds

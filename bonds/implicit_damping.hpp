@@ -33,8 +33,8 @@ struct VelocityIncrement {
 
 // Solves (M + dt D) du = dt F by Cramer's rule (the matrix is symmetric
 // positive definite, so the determinant never vanishes).
-inline VelocityIncrement implicit_increment(double m_kg, double inertia_kgm2, const DampingMatrix& d,
-                                            double fx_N, double fy_N, double torque_Nm, double dt_s) {
+inline VelocityIncrement implicit_increment(double m_kg, double inertia_kgm2, const DampingMatrix& d, double fx_N,
+                                            double fy_N, double torque_Nm, double dt_s) {
     const double a = m_kg + dt_s * d.xx, b = dt_s * d.xy, c = dt_s * d.xw;
     const double e = m_kg + dt_s * d.yy, f = dt_s * d.yw;
     const double i = inertia_kgm2 + dt_s * d.ww;

@@ -36,7 +36,7 @@ inline DiscPairKinematics disc_disc_kinematics_from(Vec2 separation_m, Vec2 dv_m
     frame.t = perp(frame.n);
     PairKinematics& k = out.kin;
     k.sum_radii_m = sum_radii_m;
-    k.delta_m = sum_radii_m - distance_m;                 // eq. 1's overlap term
+    k.delta_m = sum_radii_m - distance_m;  // eq. 1's overlap term
     k.vn_m_per_s = dot(dv_m_per_s, frame.n);
     k.vt_m_per_s = dot(dv_m_per_s, frame.t) - spin_m_per_s;
     return out;
@@ -52,8 +52,8 @@ inline DiscPairKinematics disc_disc_kinematics(Vec2 xi, Vec2 xj, Vec2 vi, Vec2 v
 // Disc i against a rigid surface (wall or tool) that translates at v_body.
 // n points from the disc centre to the closest surface point, at `gap_m` from
 // the centre (the overlap is r_i - gap).
-inline PairKinematics disc_rigid_kinematics(Vec2 n, Vec2 vi, double wi, double ri, double gap_m,
-                                            Vec2 v_body, ContactFrame& frame) {
+inline PairKinematics disc_rigid_kinematics(Vec2 n, Vec2 vi, double wi, double ri, double gap_m, Vec2 v_body,
+                                            ContactFrame& frame) {
     frame.n = n;
     frame.t = perp(n);
     const Vec2 dv = v_body - vi;

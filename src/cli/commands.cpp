@@ -1,9 +1,9 @@
 #include "cli/commands.hpp"
 
 #include <cmath>
-#include <optional>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
@@ -103,7 +103,8 @@ int command_montage(const Arguments& a) {
         panels.push_back({a.montage_dirs[k], a.montage_labels.empty() ? std::string() : a.montage_labels[k]});
     }
     std::filesystem::path stem = a.montage_out;
-    if (stem.extension() == ".png" || stem.extension() == ".svg" || stem.extension() == ".pdf") stem.replace_extension();
+    if (stem.extension() == ".png" || stem.extension() == ".svg" || stem.extension() == ".pdf")
+        stem.replace_extension();
     if (stem.has_parent_path()) std::filesystem::create_directories(stem.parent_path());
     std::vector<pictures::ImageFormat> formats{pictures::ImageFormat::png};
     if (a.render.svg) formats.push_back(pictures::ImageFormat::svg);
@@ -166,36 +167,38 @@ int command_info(const Arguments& a) {
     std::printf("scenario          %s (%s)\n", s.name.c_str(), s.source_file.string().c_str());
     std::printf("bin               %.3f m wide x %.3f m deep\n", s.bin.width_m, s.bin.depth_m);
     std::printf("elements          %zu %s\n", discs.size(),
-                s.packing.kind == PackingKind::file ? "from the packing file"
-                                                    : "before settling (settling trims the bed above y = 0, and the tools are cut in)");
+                s.packing.kind == PackingKind::file
+                    ? "from the packing file"
+                    : "before settling (settling trims the bed above y = 0, and the tools are cut in)");
     for (std::size_t t = 0; t < s.packing.diameters_m.size(); ++t) {
         const double r = 0.5 * s.packing.diameters_m[t], m = s.packing.masses_kg[t];
-        std::printf("element type %zu    d = %.4f m, m = %.4f kg, I = m r^2/2 = %.3e kg m^2%s\n", t, 2 * r, m,
-                    0.5 * m * r * r,
-                    s.packing.kind == PackingKind::file
-                        ? ""
-                        : (", fraction " + std::to_string(s.packing.fractions[t])).c_str());
+        std::printf(
+            "element type %zu    d = %.4f m, m = %.4f kg, I = m r^2/2 = %.3e kg m^2%s\n", t, 2 * r, m, 0.5 * m * r * r,
+            s.packing.kind == PackingKind::file ? ""
+                                                : (", fraction " + std::to_string(s.packing.fractions[t])).c_str());
     }
     std::printf("springs           k_np = %.4g, k_t = %.4g, k_sp = %.4g N/m\n", s.contact.kn_N_per_m,
                 s.contact.kt_N_per_m, s.contact.ks_N_per_m);
     std::printf("dashpots          eta_n = %.4g, eta_t = %.4g, eta_s = %.4g N s/m (sqrt(2 m_2 k) unless set)\n",
                 eta.eta_n_Ns_per_m, eta.eta_t_Ns_per_m, eta.eta_s_Ns_per_m);
-    std::printf("cohesion force    C = %.4g N; friction phi = %.2f deg; d_c = %.4g (tensile limit %.3g m for two "
-                "%.4f m discs)\n",
-                s.contact.cohesion_N, s.contact.friction_deg, s.contact.dc,
-                s.contact.dc * s.packing.diameters_m.back(), 0.5 * s.packing.diameters_m.back());
+    std::printf(
+        "cohesion force    C = %.4g N; friction phi = %.2f deg; d_c = %.4g (tensile limit %.3g m for two "
+        "%.4f m discs)\n",
+        s.contact.cohesion_N, s.contact.friction_deg, s.contact.dc, s.contact.dc * s.packing.diameters_m.back(),
+        0.5 * s.packing.diameters_m.back());
     std::printf("damping scheme    %s\n",
                 s.contact.damping == DampingScheme::implicit_per_disc ? "implicit per disc" : "explicit (paper)");
     std::printf("normal joints     %s\n", s.contact.joints == bonds::NormalJoints::fig5
-                                                ? "Fig. 5 (eq. 2 never pulls, eq. 3 never pushes)"
-                                                : "linear (eqs. 2 and 3 as written)");
-    std::printf("time step         dt = %.3g s; eq. 11 bound %.3g s; spring bound %.3g s; explicit-dashpot bound "
-                "%.3g s%s\n",
-                s.run.dt_s, dt.eq11_s, dt.spring_s, dt.explicit_damping_s,
-                s.contact.damping == DampingScheme::implicit_per_disc ? " (lifted by the implicit scheme)" : "");
+                                              ? "Fig. 5 (eq. 2 never pulls, eq. 3 never pushes)"
+                                              : "linear (eqs. 2 and 3 as written)");
+    std::printf(
+        "time step         dt = %.3g s; eq. 11 bound %.3g s; spring bound %.3g s; explicit-dashpot bound "
+        "%.3g s%s\n",
+        s.run.dt_s, dt.eq11_s, dt.spring_s, dt.explicit_damping_s,
+        s.contact.damping == DampingScheme::implicit_per_disc ? " (lifted by the implicit scheme)" : "");
     std::printf("governing bound   %.3g s (%s)\n", dt.governing_s, dt.governing_name);
-    std::printf("steps             %lld for %.3f s (settling not included)\n",
-                static_cast<long long>(run_steps(s)), s.run.duration_s);
+    std::printf("steps             %lld for %.3f s (settling not included)\n", static_cast<long long>(run_steps(s)),
+                s.run.duration_s);
     if (s.run.frames_every_s > 0.0)
         std::printf("frames            %zu, every %.4g s, for soilbin view\n",
                     frame_count(s.run.duration_s, s.run.frames_every_s), s.run.frames_every_s);
@@ -268,9 +271,10 @@ int command_sweep(const Arguments& a, bool seeds_given) {
     if (seeds_given) options.point_command.insert(options.point_command.end(), {"--seeds", std::to_string(a.seeds)});
     if (a.yes) options.point_command.push_back("--yes");
     const std::size_t failed = sweep::run_sweep(plan, options);
-    std::printf("sweep: %zu points, %zu failed; tables in %s (sweep.csv, sweep_summary.csv, sweep.json, plots/, "
-                "montage.png)\n",
-                plan.points.size(), failed, options.out_dir.string().c_str());
+    std::printf(
+        "sweep: %zu points, %zu failed; tables in %s (sweep.csv, sweep_summary.csv, sweep.json, plots/, "
+        "montage.png)\n",
+        plan.points.size(), failed, options.out_dir.string().c_str());
     return failed == 0 ? 0 : 1;
 }
 
@@ -294,7 +298,8 @@ int soilbin_main(int argc, char** argv) {
     run->add_option("--engine", a.engine,
                     "reference (the fast double-precision DEM kernel), plain (the same model written plainly: slower, "
                     "the same bits on one thread) or box2d (the Box2D hybrid)");
-    CLI::App* compare = app.add_subcommand("compare", "run a scenario on both engines and compare (exit 1 if they differ)");
+    CLI::App* compare =
+        app.add_subcommand("compare", "run a scenario on both engines and compare (exit 1 if they differ)");
     add_run_options(compare, a, "results/<scenario name>-compare");
     compare->add_option("--set-box2d", a.box2d_overrides, "override a key for the box2d run only");
     compare->add_flag("--no-pictures", a.no_pictures, "skip the two runs' pictures");
@@ -315,12 +320,14 @@ int soilbin_main(int argc, char** argv) {
         sub->add_flag("--failure-zones", a.render.failure_zones,
                       "outline each tool's failure zone and its failure plane in the final picture");
     }
-    CLI::App* metrics = app.add_subcommand("metrics", "recompute the failure metrics of a results folder into its summary.json");
+    CLI::App* metrics =
+        app.add_subcommand("metrics", "recompute the failure metrics of a results folder into its summary.json");
     metrics->add_option("results", a.results_dir, "results folder of a run")->required();
     CLI::App* view = app.add_subcommand("view", "write one HTML page that plays a run's frames (run.frames_every_s)");
     view->add_option("results", a.results_dir, "results folder of a run with frames")->required();
     view->add_option("--out", a.view_out, "page to write (default RESULTS/view.html)");
-    CLI::App* sweep = app.add_subcommand("sweep", "run a scenario over a grid of values and seeds; tables with the spread");
+    CLI::App* sweep =
+        app.add_subcommand("sweep", "run a scenario over a grid of values and seeds; tables with the spread");
     add_run_options(sweep, a, "results/<scenario name>-sweep");
     sweep->add_option("--vary", a.vary, "a key and its values: --vary contact.dc=0.001,0.005,0.05 (repeatable)");
     CLI::Option* seeds = sweep->add_option("--seeds", a.seeds, "seeds per grid point: run.seed = 1..N (default 1)");

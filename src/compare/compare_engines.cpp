@@ -15,8 +15,8 @@ namespace soilbin {
 
 namespace {
 
-std::string markdown_report(const Scenario& s, const std::vector<Metric>& metrics, bool pass,
-                            const nlohmann::json& ref, const nlohmann::json& b2d, bool pictures) {
+std::string markdown_report(const Scenario& s, const std::vector<Metric>& metrics, bool pass, const nlohmann::json& ref,
+                            const nlohmann::json& b2d, bool pictures) {
     std::string md = "# soilbin compare: " + s.name + "\n\n";
     md += std::string("Verdict: **") + (pass ? "PASS" : "FAIL") + "**. Both engines ran the same bed (" +
           std::to_string(ref["elements"].get<long>()) + " discs, " + std::to_string(ref["bonds_initial"].get<long>()) +
@@ -37,8 +37,9 @@ std::string markdown_report(const Scenario& s, const std::vector<Metric>& metric
     md += row;
     md += "Each engine's own results: `reference/` and `box2d/` beside this file.\n";
     if (pictures)
-        md += "\n## The bonds at the end\n\n| reference | box2d |\n|---|---|\n"
-              "| ![reference](reference/pictures/final.png) | ![box2d](box2d/pictures/final.png) |\n";
+        md +=
+            "\n## The bonds at the end\n\n| reference | box2d |\n|---|---|\n"
+            "| ![reference](reference/pictures/final.png) | ![box2d](box2d/pictures/final.png) |\n";
     return md;
 }
 
@@ -63,8 +64,8 @@ CompareResult compare_engines(const Scenario& ref_s, const Scenario& b2d_s, cons
     for_box2d.tools = tools_at_start(b2d_s);  // its own tool motions (the shapes made the packing)
     std::unique_ptr<Engine> box2d_engine =
         box2d_factory ? box2d_factory(b2d_s, std::move(for_box2d)) : make_engine("box2d", b2d_s, std::move(for_box2d));
-    const EngineRun b2d = run_prepared(b2d_s, std::move(box2d_engine), prepared.report, settle_wall_time_s,
-                                       run_options, progress);
+    const EngineRun b2d =
+        run_prepared(b2d_s, std::move(box2d_engine), prepared.report, settle_wall_time_s, run_options, progress);
     run_options.out_dir = options.out_dir / "reference";
     run_options.resolved_scenario_toml = options.reference_scenario_toml;
     const EngineRun ref = run_prepared(ref_s, make_engine("reference", ref_s, std::move(prepared.world)),

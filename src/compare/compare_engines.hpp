@@ -16,7 +16,7 @@ namespace soilbin {
 using EngineFactory = std::function<std::unique_ptr<Engine>(const Scenario&, World)>;
 
 struct CompareOptions {
-    std::filesystem::path out_dir;   // gets reference/, box2d/, compare.json, compare.md
+    std::filesystem::path out_dir;  // gets reference/, box2d/, compare.json, compare.md
     int threads = 1;
     bool show_progress = true;
     // Saved as each run's scenario.toml (needed to redraw its pictures).

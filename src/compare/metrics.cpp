@@ -94,7 +94,12 @@ std::vector<Metric> compare_runs(const Scenario& s, const EngineRun& ref, const 
     metrics.push_back(within("final_positions_rms", "m", 0.0, rms_distance_m(wr.discs, wb.discs), tol.positions_rms_m,
                              "RMS over discs of the distance between the two final positions"));
     const double overlap = broken_map_overlap(initial, wr.bonds, wb.bonds, tol.map_cell_m);
-    Metric map{"broken_bond_map_overlap", "-", 1.0, overlap, overlap - 1.0, 1.0 - tol.broken_map_overlap,
+    Metric map{"broken_bond_map_overlap",
+               "-",
+               1.0,
+               overlap,
+               overlap - 1.0,
+               1.0 - tol.broken_map_overlap,
                "sum(min) / sum(max) of the broken fraction per " + std::to_string(tol.map_cell_m) + " m cell",
                overlap >= tol.broken_map_overlap};
     metrics.push_back(map);
@@ -102,8 +107,14 @@ std::vector<Metric> compare_runs(const Scenario& s, const EngineRun& ref, const 
 }
 
 nlohmann::json metric_json(const Metric& m) {
-    return {{"name", m.name}, {"unit", m.unit},         {"reference", m.reference}, {"box2d", m.box2d},
-            {"difference", m.difference}, {"tolerance", m.tolerance}, {"rule", m.rule}, {"pass", m.pass}};
+    return {{"name", m.name},
+            {"unit", m.unit},
+            {"reference", m.reference},
+            {"box2d", m.box2d},
+            {"difference", m.difference},
+            {"tolerance", m.tolerance},
+            {"rule", m.rule},
+            {"pass", m.pass}};
 }
 
 }  // namespace soilbin

@@ -17,7 +17,7 @@ struct Metric {
     double box2d = 0.0;
     double difference = 0.0;  // what the tolerance applies to (see `rule`)
     double tolerance = 0.0;
-    std::string rule;         // how difference and tolerance are meant, in words
+    std::string rule;  // how difference and tolerance are meant, in words
     bool pass = false;
 };
 

@@ -11,8 +11,7 @@ std::array<SurfaceContact, kWallCount> wall_surfaces(const BinSettings& bin, Vec
             SurfaceContact{c.y + bin.depth_m, {0.0, -1.0}}};
 }
 
-std::optional<SurfaceContact> tool_surface(const Tool& tool, Vec2 centre_m, double radius_m,
-                                           std::uint64_t maybe_near) {
+std::optional<SurfaceContact> tool_surface(const Tool& tool, Vec2 centre_m, double radius_m, std::uint64_t maybe_near) {
     std::optional<SurfaceContact> best;
     const std::size_t pieces = tool.settings.pieces.size();
     const bool boxed = tool.piece_boxes_m.size() == pieces;
@@ -24,7 +23,8 @@ std::optional<SurfaceContact> tool_surface(const Tool& tool, Vec2 centre_m, doub
     };
     // In ascending order either way, so that a tie goes to the same piece.
     if (pieces < 64) maybe_near &= (std::uint64_t{1} << pieces) - 1;
-    for (; maybe_near != 0; maybe_near &= maybe_near - 1) consider(static_cast<std::size_t>(std::countr_zero(maybe_near)));
+    for (; maybe_near != 0; maybe_near &= maybe_near - 1)
+        consider(static_cast<std::size_t>(std::countr_zero(maybe_near)));
     for (std::size_t k = 64; k < pieces; ++k) consider(k);
     return best;
 }

@@ -18,7 +18,8 @@ Fabric intact_bond_fabric(const World& world) {
     for (std::size_t b = 0; b < world.bonds.size(); ++b) {
         const auto k = static_cast<std::int32_t>(b);
         if (world.bonds.intact(k))
-            bonds.push_back({static_cast<std::size_t>(world.bonds.first(k)), static_cast<std::size_t>(world.bonds.second(k))});
+            bonds.push_back(
+                {static_cast<std::size_t>(world.bonds.first(k)), static_cast<std::size_t>(world.bonds.second(k))});
     }
     return fabric(centres, bonds);
 }

@@ -52,7 +52,8 @@ std::vector<Vec2> broken_bond_positions(const pictures::DiscPositions& initial,
                                         const std::vector<pictures::SavedBond>& bonds) {
     std::vector<Vec2> positions;
     for (const pictures::SavedBond& b : bonds)
-        if (b.mode != bonds::FailureMode::none) positions.push_back(0.5 * (initial.centre_m[b.i] + initial.centre_m[b.j]));
+        if (b.mode != bonds::FailureMode::none)
+            positions.push_back(0.5 * (initial.centre_m[b.i] + initial.centre_m[b.j]));
     return positions;
 }
 

@@ -10,11 +10,13 @@
 namespace soilbin::metrics {
 
 struct CellGrid {
-    Vec2 origin_m{};       // lower left corner of cell (0, 0)
+    Vec2 origin_m{};  // lower left corner of cell (0, 0)
     double cell_m = 0.01;
     int nx = 0, ny = 0;
     std::size_t size() const { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }
-    std::size_t index(int ix, int iy) const { return static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(ix); }
+    std::size_t index(int ix, int iy) const {
+        return static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(ix);
+    }
     // The cell holding p, or -1 if p lies outside the grid.
     long cell_of(Vec2 p) const;
     Vec2 centre(std::size_t cell) const;

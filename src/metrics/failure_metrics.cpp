@@ -26,9 +26,8 @@ nlohmann::json failure_metrics(const MetricsInput& in, const MetricsSettings& se
     const std::vector<Vec2> broken = broken_bond_positions(in.initial, in.bonds);
     std::vector<bool> in_any_zone(grid.size(), false);
 
-    nlohmann::json zones = nlohmann::json::array(), planes = nlohmann::json::array(),
-                   heaves = nlohmann::json::array(), loose = nlohmann::json::array(),
-                   tools = nlohmann::json::array();
+    nlohmann::json zones = nlohmann::json::array(), planes = nlohmann::json::array(), heaves = nlohmann::json::array(),
+                   loose = nlohmann::json::array(), tools = nlohmann::json::array();
     for (const ToolAtStart& tool : in.tools) {
         const FailureZone zone = failure_zone(grid, failed, cells_touching(grid, tool.pieces_m), counts);
         for (std::size_t c : zone.cells) in_any_zone[c] = true;

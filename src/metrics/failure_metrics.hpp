@@ -9,8 +9,8 @@
 namespace soilbin::metrics {
 
 struct MetricsSettings {
-    double cell_m = 0.01;              // grid cell, about 1 cm
-    double failed_threshold = 0.5;     // a cell fails at this broken share of its bonds
+    double cell_m = 0.01;           // grid cell, about 1 cm
+    double failed_threshold = 0.5;  // a cell fails at this broken share of its bonds
 };
 
 nlohmann::json failure_metrics(const MetricsInput& input, const MetricsSettings& settings = {});

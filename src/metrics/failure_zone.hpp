@@ -11,7 +11,7 @@ struct FailureZone {
     std::vector<std::size_t> cells;     // the zone's cells, in grid order
     std::vector<std::size_t> boundary;  // its cells with a 4-neighbour outside the zone (or the grid edge)
     double area_m2 = 0.0;
-    int bonds = 0, bonds_broken = 0;    // bonds whose midpoint lies in the zone
+    int bonds = 0, bonds_broken = 0;  // bonds whose midpoint lies in the zone
     double broken_fraction() const { return bonds > 0 ? static_cast<double>(bonds_broken) / bonds : 0.0; }
 };
 

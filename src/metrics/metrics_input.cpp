@@ -51,7 +51,8 @@ MetricsInput metrics_input(const Scenario& scenario, const pictures::DiscPositio
         in.bonds.push_back(saved);
     }
     in.tools = tools_at_start_pose(scenario);
-    for (std::size_t t = 0; t < in.tools.size() && t < world.tools.size(); ++t) in.tools[t].work_J = world.tools[t].work_on_soil_J;
+    for (std::size_t t = 0; t < in.tools.size() && t < world.tools.size(); ++t)
+        in.tools[t].work_J = world.tools[t].work_on_soil_J;
     in.simulated_time_s = world.time_s;
     return in;
 }
@@ -69,7 +70,8 @@ MetricsInput metrics_input(const std::filesystem::path& dir) {
     const nlohmann::json summary = nlohmann::json::parse(file);
     in.simulated_time_s = summary.at("simulated_time_s").get<double>();
     const auto& tools = summary.at("tools");
-    for (std::size_t t = 0; t < in.tools.size() && t < tools.size(); ++t) in.tools[t].work_J = tools[t].at("work_on_soil_J").get<double>();
+    for (std::size_t t = 0; t < in.tools.size() && t < tools.size(); ++t)
+        in.tools[t].work_J = tools[t].at("work_on_soil_J").get<double>();
     return in;
 }
 

@@ -17,14 +17,14 @@ struct ToolAtStart {
     std::string name;
     std::vector<std::vector<Vec2>> pieces_m;  // convex pieces, counter-clockwise, at the start pose
     MotionSettings motion;
-    double work_J = 0.0;                      // work done on the soil over the run
+    double work_J = 0.0;  // work done on the soil over the run
 };
 
 struct MetricsInput {
     double bin_width_m = 0.0;
-    pictures::DiscPositions initial;          // at bonding time (t = 0)
-    pictures::DiscPositions final;            // at the end of the run
-    std::vector<pictures::SavedBond> bonds;   // i, j index the discs
+    pictures::DiscPositions initial;         // at bonding time (t = 0)
+    pictures::DiscPositions final;           // at the end of the run
+    std::vector<pictures::SavedBond> bonds;  // i, j index the discs
     std::vector<ToolAtStart> tools;
     double simulated_time_s = 0.0;
 };

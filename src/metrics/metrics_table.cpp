@@ -6,7 +6,8 @@ namespace soilbin::metrics {
 
 namespace {
 // A value of a per-tool list, by the tool's row and key; "-" for null or absent.
-std::string cell(const nlohmann::json& metrics, const char* list, std::size_t row, const char* key, const char* format) {
+std::string cell(const nlohmann::json& metrics, const char* list, std::size_t row, const char* key,
+                 const char* format) {
     if (!metrics.contains(list) || row >= metrics[list].size()) return "-";
     const nlohmann::json& entry = metrics[list][row];
     if (!entry.contains(key) || !entry[key].is_number()) return "-";
@@ -62,9 +63,10 @@ std::string fabric_table(const nlohmann::json& f) {
     for (const char* when : {"initial", "final"}) {
         if (!f.contains(when)) continue;
         const nlohmann::json& e = f[when];
-        std::snprintf(line, sizeof line, "%-16s %8s %20s %14s %11s %14s %22s\n", when, number(e, "bonds", "%.0f").c_str(),
-                      number(e, "coordination_number", "%.3f").c_str(), number(e, "mean_abs_psi6", "%.3f").c_str(),
-                      number(e, "anisotropy", "%.3f").c_str(), number(e, "principal_direction_deg", "%.1f").c_str(),
+        std::snprintf(line, sizeof line, "%-16s %8s %20s %14s %11s %14s %22s\n", when,
+                      number(e, "bonds", "%.0f").c_str(), number(e, "coordination_number", "%.3f").c_str(),
+                      number(e, "mean_abs_psi6", "%.3f").c_str(), number(e, "anisotropy", "%.3f").c_str(),
+                      number(e, "principal_direction_deg", "%.1f").c_str(),
                       number(e, "fraction_near_lattice", "%.3f").c_str());
         out += line;
     }

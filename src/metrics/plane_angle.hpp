@@ -31,7 +31,7 @@ struct FailurePlane {
     // dx/dy of the outer line, + away from the tool: > 0 the zone widens as it
     // rises, < 0 the crack leans back over the tool (angle_deg alone, in [0, 90], hides which).
     std::optional<double> outer_widening_per_rise;
-    bool angle_is_left = false;                 // angle_deg is left_deg
+    bool angle_is_left = false;  // angle_deg is left_deg
     // The enclosing plane (docs/metrics.md): the straight line from the
     // tool's outer corner at the tip's height (the tip itself for a pointed
     // tool) that, with the tool's track, encloses as much area on the tool's

@@ -18,8 +18,8 @@ namespace {
 void require_inputs(const fs::path& dir) {
     if (!fs::is_directory(dir)) throw std::invalid_argument(dir.string() + ": no such results folder");
     std::string missing;
-    for (const char* name : {"scenario.toml", "particles_initial.csv", "particles_final.csv", "bonds_final.csv",
-                             "summary.json"})
+    for (const char* name :
+         {"scenario.toml", "particles_initial.csv", "particles_final.csv", "bonds_final.csv", "summary.json"})
         if (!fs::is_regular_file(dir / name)) missing += (missing.empty() ? "" : ", ") + (dir / name).string();
     if (!missing.empty()) throw std::invalid_argument(dir.string() + ": not a results folder, missing " + missing);
 }

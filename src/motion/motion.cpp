@@ -8,8 +8,7 @@ namespace soilbin {
 
 Vec2 motion_offset_m(const MotionSettings& m, double t) {
     switch (m.kind) {
-        case MotionKind::fixed:
-            return {};
+        case MotionKind::fixed: return {};
         case MotionKind::sine: {
             if (t < m.start_s || t > m.start_s + m.duration_s) return {0.0, -m.amplitude_m};
             const double phase = 2.0 * std::numbers::pi * m.frequency_Hz * (t - m.start_s);

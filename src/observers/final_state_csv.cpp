@@ -6,8 +6,8 @@ namespace soilbin {
 
 std::string particles_csv(const Discs& d) {
     CsvText csv;
-    for (const char* name : {"id", "type", "x_m", "y_m", "r_m", "m_kg", "vx_m_per_s", "vy_m_per_s", "w_rad_per_s",
-                             "angle_rad"})
+    for (const char* name :
+         {"id", "type", "x_m", "y_m", "r_m", "m_kg", "vx_m_per_s", "vy_m_per_s", "w_rad_per_s", "angle_rad"})
         csv.field(std::string(name));
     csv.end_row();
     for (std::size_t k = 0; k < d.size(); ++k) {
@@ -28,8 +28,10 @@ std::string bonds_csv(const bonds::BondTable& b) {
         csv.field(static_cast<long long>(b.first(id))).field(static_cast<long long>(b.second(id)));
         csv.field(std::string(b.intact(id) ? "intact" : "broken"));
         csv.field(std::string(bonds::failure_mode_name(b.mode(id))));
-        if (b.intact(id)) csv.field(std::string());
-        else csv.field(b.failure_time_s(id));
+        if (b.intact(id))
+            csv.field(std::string());
+        else
+            csv.field(b.failure_time_s(id));
         csv.end_row();
     }
     return csv.str();

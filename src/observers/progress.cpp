@@ -16,11 +16,12 @@ void Progress::update(const std::string& phase, double t_s, double t_end_s, std:
     if (elapsed < 1.0) return;
     const double rate = static_cast<double>(steps - last_steps_) / elapsed;
     using bonds::FailureMode;
-    std::fprintf(stderr, "[%s] t = %.3f / %.3f s  %6.0f steps/s  %zu discs  KE %.3g J  bonds broken: tensile %zu, "
-                         "shear-compression %zu, shear-tension %zu\n",
+    std::fprintf(stderr,
+                 "[%s] t = %.3f / %.3f s  %6.0f steps/s  %zu discs  KE %.3g J  bonds broken: tensile %zu, "
+                 "shear-compression %zu, shear-tension %zu\n",
                  phase.c_str(), t_s, t_end_s, rate, w.discs.size(), kinetic_energy_J(w.discs),
-                 w.bonds.broken_count(FailureMode::tensile),
-                 w.bonds.broken_count(FailureMode::shear_compression), w.bonds.broken_count(FailureMode::shear_tension));
+                 w.bonds.broken_count(FailureMode::tensile), w.bonds.broken_count(FailureMode::shear_compression),
+                 w.bonds.broken_count(FailureMode::shear_tension));
     last_ = now;
     last_steps_ = steps;
 }

@@ -10,7 +10,7 @@
 namespace soilbin {
 
 struct RunTiming {
-    double wall_time_s = 0;          // the run itself, settling excluded
+    double wall_time_s = 0;  // the run itself, settling excluded
     double settle_wall_time_s = 0;
     int threads = 1;
 };

@@ -7,7 +7,9 @@ namespace soilbin {
 TimeseriesRecorder::TimeseriesRecorder(const World& world) {
     text_.field(std::string("time_s")).field(std::string("bonds_intact")).field(std::string("broken_tensile"));
     text_.field(std::string("broken_shear_compression")).field(std::string("broken_shear_tension"));
-    text_.field(std::string("touching_pairs")).field(std::string("tool_contacts")).field(std::string("kinetic_energy_J"));
+    text_.field(std::string("touching_pairs"))
+        .field(std::string("tool_contacts"))
+        .field(std::string("kinetic_energy_J"));
     for (const Tool& tool : world.tools) {
         const std::string& n = tool.settings.name;
         text_.field(n + "_fx_N").field(n + "_fy_N").field(n + "_moment_Nm").field(n + "_offset_y_m");

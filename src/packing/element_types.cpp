@@ -14,7 +14,8 @@ std::vector<std::uint8_t> shuffled_types(const PackingSettings& p, std::size_t c
     double cumulative = 0.0;
     for (std::size_t t = 0; t < p.fractions.size(); ++t) {
         cumulative += p.fractions[t];
-        const auto until = t + 1 == p.fractions.size() ? count : static_cast<std::size_t>(std::llround(cumulative * count));
+        const auto until =
+            t + 1 == p.fractions.size() ? count : static_cast<std::size_t>(std::llround(cumulative * count));
         while (types.size() < std::min(until, count)) types.push_back(static_cast<std::uint8_t>(t));
     }
     SplitMix64 rng(seed);

@@ -17,7 +17,9 @@ namespace {
 class PlacementGrid {
 public:
     PlacementGrid(double x_lo, double y_lo, double width_m, double height_m, double cell_m)
-        : x_lo_(x_lo), y_lo_(y_lo), cell_m_(cell_m),
+        : x_lo_(x_lo),
+          y_lo_(y_lo),
+          cell_m_(cell_m),
           columns_(static_cast<int>(std::ceil(width_m / cell_m)) + 1),
           rows_(static_cast<int>(std::ceil(height_m / cell_m)) + 1),
           cells_(static_cast<std::size_t>(columns_) * rows_) {}
@@ -32,7 +34,9 @@ public:
                 }
         return true;
     }
-    void add(Vec2 c, std::size_t k) { cells_[static_cast<std::size_t>(row(c.y)) * columns_ + column(c.x)].push_back(k); }
+    void add(Vec2 c, std::size_t k) {
+        cells_[static_cast<std::size_t>(row(c.y)) * columns_ + column(c.x)].push_back(k);
+    }
 
 private:
     int column(double x) const { return std::clamp(static_cast<int>((x - x_lo_) / cell_m_), 0, columns_ - 1); }

@@ -4,8 +4,8 @@
 #include <numeric>
 
 #include "geometry/rigid_surfaces.hpp"
-#include "packing/packing.hpp"
 #include "packing/element_types.hpp"
+#include "packing/packing.hpp"
 
 namespace soilbin {
 

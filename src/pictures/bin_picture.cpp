@@ -19,8 +19,8 @@ constexpr double kDiscAlpha = 0.55;  // displacement tints over the white page
 // Sizes of text and marks scale with the picture, so that a strip panel or a
 // small bin reads like the full picture of the paper's bin.
 struct Sizes {
-    double unit;      // 1 for a 2000 px wide picture
-    double bond_px;   // line width of a bond
+    double unit;     // 1 for a 2000 px wide picture
+    double bond_px;  // line width of a bond
     double text_px;
 };
 
@@ -101,7 +101,8 @@ void draw_bonds(cairo_t* cr, const PixelMap& map, const BinState& state, const s
     cairo_set_line_width(cr, std::max(s.bond_px, 0.8 / std::hypot(dx, dy)));
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     if (colour_modes) {
-        for (const FailureMode mode : {FailureMode::tensile, FailureMode::shear_compression, FailureMode::shear_tension}) {
+        for (const FailureMode mode :
+             {FailureMode::tensile, FailureMode::shear_compression, FailureMode::shear_tension}) {
             for (const SavedBond& b : bonds)
                 if (b.mode == mode && !intact_at(b, state.time_s)) line(cr, map.to_px(c[b.i]), map.to_px(c[b.j]));
             set_colour(cr, mode_colour(mode));
@@ -134,8 +135,10 @@ void draw_tools(cairo_t* cr, const PixelMap& map, const Scenario& scenario, cons
             bool first = true;
             for (const Vec2 v : piece.vertices_m) {
                 const Vec2 p = map.to_px(v + offset);
-                if (first) cairo_move_to(cr, p.x, p.y);
-                else cairo_line_to(cr, p.x, p.y);
+                if (first)
+                    cairo_move_to(cr, p.x, p.y);
+                else
+                    cairo_line_to(cr, p.x, p.y);
                 first = false;
             }
             cairo_close_path(cr);
@@ -222,7 +225,8 @@ double scale_bar_length_m(double bin_width_m) {
 }
 
 void draw_bin_picture(cairo_t* cr, const PixelMap& map, const Scenario& scenario, const BinState& state,
-                      const DiscPositions& initial, const std::vector<SavedBond>& bonds, const PictureOptions& options) {
+                      const DiscPositions& initial, const std::vector<SavedBond>& bonds,
+                      const PictureOptions& options) {
     const Sizes s = sizes_for(map, *state.discs);
     cairo_save(cr);
     set_colour(cr, kBackground);
@@ -230,7 +234,8 @@ void draw_bin_picture(cairo_t* cr, const PixelMap& map, const Scenario& scenario
     cairo_fill(cr);
     // Speed and displacement both fill the discs: speed wins (the CLI refuses both).
     const bool speed = options.colour_speed && state.discs->has_velocities();
-    if (speed) draw_discs_by_speed(cr, map, *state.discs, options.speed_full_scale_m_per_s);
+    if (speed)
+        draw_discs_by_speed(cr, map, *state.discs, options.speed_full_scale_m_per_s);
     else if (options.colour_displacement)
         draw_discs_by_displacement(cr, map, *state.discs, initial, options.displacement_full_scale_m);
     draw_bin_outline(cr, map, scenario.bin, s);
@@ -240,7 +245,8 @@ void draw_bin_picture(cairo_t* cr, const PixelMap& map, const Scenario& scenario
     draw_tools(cr, map, scenario, state);
     double x = draw_time(cr, state, s) + 40.0 * s.unit + 40.0 * s.unit;
     if (options.colour_modes) x = draw_mode_legend(cr, x, s);
-    if (speed) draw_colour_scale(cr, x, s, "speed", with_unit(options.speed_full_scale_m_per_s, "m/s"));
+    if (speed)
+        draw_colour_scale(cr, x, s, "speed", with_unit(options.speed_full_scale_m_per_s, "m/s"));
     else if (options.colour_displacement)
         draw_colour_scale(cr, x, s, "displacement", with_unit(options.displacement_full_scale_m * 1e3, "mm"));
     draw_scale_bar(cr, map, scenario.bin, s);

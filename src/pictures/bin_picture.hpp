@@ -30,12 +30,12 @@ struct ZoneOutline {
 };
 
 struct PictureOptions {
-    bool colour_modes = false;         // broken bonds drawn, coloured by failure mode, with a legend
-    bool colour_displacement = false;  // discs filled by their displacement from particles_initial.csv
+    bool colour_modes = false;                // broken bonds drawn, coloured by failure mode, with a legend
+    bool colour_displacement = false;         // discs filled by their displacement from particles_initial.csv
     double displacement_full_scale_m = 0.05;  // the displacement at the top of the colour scale
-    bool colour_speed = false;         // discs filled by their speed |v| (the state's vx_m_per_s, vy_m_per_s)
+    bool colour_speed = false;                // discs filled by their speed |v| (the state's vx_m_per_s, vy_m_per_s)
     double speed_full_scale_m_per_s = 0.1;    // the speed at the top of the colour scale
-    std::vector<ZoneOutline> zones;    // drawn over the bonds, one colour per tool (zone_colour)
+    std::vector<ZoneOutline> zones;           // drawn over the bonds, one colour per tool (zone_colour)
 };
 
 // Draws onto `cr` in the pixels of `map` (0..width_px, 0..height_px).

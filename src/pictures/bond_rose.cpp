@@ -88,8 +88,7 @@ void draw_rose(cairo_t* cr, Rect area, const Rose& rose) {
     const auto [cx, cy, radius] = rose_frame(area);
     set_colour(cr, kInk);
     draw_text(cr, cx, area.y + 20.0, rose.label, kText * 1.15, Align::centre, Align::start, true);
-    draw_text(cr, cx, area.y + 20.0 + 1.6 * kText, "n = " + bonds_text(rose.total), kText, Align::centre,
-              Align::start);
+    draw_text(cr, cx, area.y + 20.0 + 1.6 * kText, "n = " + bonds_text(rose.total), kText, Align::centre, Align::start);
 
     // Rings at quarters of the largest bin, spokes every 30 degrees.
     cairo_set_line_width(cr, 1.0);

@@ -44,9 +44,8 @@ inline Rgb zone_colour(std::size_t tool) {
 
 // Series colours for the plots, in order.
 inline Rgb series_colour(std::size_t k) {
-    static constexpr std::array<Rgb, 6> colours{
-        Rgb{0.0, 0.45, 0.70}, Rgb{0.84, 0.37, 0.0}, Rgb{0.0, 0.62, 0.45},
-        Rgb{0.80, 0.47, 0.65}, Rgb{0.90, 0.62, 0.0}, Rgb{0.34, 0.71, 0.91}};
+    static constexpr std::array<Rgb, 6> colours{Rgb{0.0, 0.45, 0.70},  Rgb{0.84, 0.37, 0.0}, Rgb{0.0, 0.62, 0.45},
+                                                Rgb{0.80, 0.47, 0.65}, Rgb{0.90, 0.62, 0.0}, Rgb{0.34, 0.71, 0.91}};
     return colours[k % colours.size()];
 }
 

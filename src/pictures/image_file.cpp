@@ -1,7 +1,7 @@
 #include "pictures/image_file.hpp"
 
-#include <stdexcept>
 #include <unistd.h>
+#include <stdexcept>
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -45,7 +45,8 @@ std::filesystem::path write_image(const std::filesystem::path& stem, ImageFormat
     cairo_status_t status = cairo_status(cr);
     cairo_destroy(cr);
     std::string png_failure;
-    if (status == CAIRO_STATUS_SUCCESS && format == ImageFormat::png) png_failure = write_png(surface, temporary.string());
+    if (status == CAIRO_STATUS_SUCCESS && format == ImageFormat::png)
+        png_failure = write_png(surface, temporary.string());
     cairo_surface_finish(surface);
     if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface);
     cairo_surface_destroy(surface);

@@ -35,8 +35,10 @@ std::string tick_label(double value, double step) {
     const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
     char text[64];
     if (std::abs(value) < 0.5 * step) value = 0.0;  // no "-0.0"
-    if (decimals > 6 || std::abs(value) >= 1e7) std::snprintf(text, sizeof text, "%.3g", value);
-    else std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    if (decimals > 6 || std::abs(value) >= 1e7)
+        std::snprintf(text, sizeof text, "%.3g", value);
+    else
+        std::snprintf(text, sizeof text, "%.*f", decimals, value);
     return text;
 }
 
@@ -129,8 +131,10 @@ void draw_series(cairo_t* cr, const Frame& f, const Series& s) {
             pen_down = false;
             continue;
         }
-        if (pen_down) cairo_line_to(cr, f.px(s.x[k]), f.py(s.y[k]));
-        else cairo_move_to(cr, f.px(s.x[k]), f.py(s.y[k]));
+        if (pen_down)
+            cairo_line_to(cr, f.px(s.x[k]), f.py(s.y[k]));
+        else
+            cairo_move_to(cr, f.px(s.x[k]), f.py(s.y[k]));
         pen_down = true;
     }
     cairo_stroke(cr);

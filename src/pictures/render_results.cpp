@@ -6,7 +6,6 @@
 #include <functional>
 #include <stdexcept>
 
-
 #include "pictures/image_file.hpp"
 #include "pictures/run_plots.hpp"
 #include "pictures/saved_run.hpp"
@@ -121,17 +120,16 @@ std::vector<fs::path> render_results(const fs::path& dir, const RenderOptions& o
             jobs.push_back([&, format] {
                 const double panel_w = kStripScale * map.width_px, panel_h = kStripScale * map.height_px;
                 const int height = static_cast<int>(std::ceil(snapshots * (panel_h + kStripGap_px) - kStripGap_px));
-                return std::vector<fs::path>{write_image(pictures / "strip", format,
-                                                         static_cast<int>(std::ceil(panel_w)), height,
-                                                         [&](cairo_t* cr) {
-                                                             for (std::size_t k = 0; k < snapshots; ++k) {
-                                                                 cairo_save(cr);
-                                                                 cairo_translate(cr, 0.0, k * (panel_h + kStripGap_px));
-                                                                 cairo_scale(cr, kStripScale, kStripScale);
-                                                                 draw_state(cr, run.states[k]);
-                                                                 cairo_restore(cr);
-                                                             }
-                                                         })};
+                return std::vector<fs::path>{write_image(
+                    pictures / "strip", format, static_cast<int>(std::ceil(panel_w)), height, [&](cairo_t* cr) {
+                        for (std::size_t k = 0; k < snapshots; ++k) {
+                            cairo_save(cr);
+                            cairo_translate(cr, 0.0, k * (panel_h + kStripGap_px));
+                            cairo_scale(cr, kStripScale, kStripScale);
+                            draw_state(cr, run.states[k]);
+                            cairo_restore(cr);
+                        }
+                    })};
             });
         for (const DrawnState& st : run.states)
             jobs.push_back([&, format] {

@@ -19,8 +19,8 @@ struct RenderOptions {
     bool svg = false, pdf = false;  // also write each picture and plot as SVG, PDF
     bool colour_modes = false;
     bool colour_displacement = false;
-    bool colour_speed = false;      // discs by speed; needs the velocity columns in the particle files
-    bool failure_zones = false;     // each tool's failure zone and plane in the final picture
+    bool colour_speed = false;   // discs by speed; needs the velocity columns in the particle files
+    bool failure_zones = false;  // each tool's failure zone and plane in the final picture
 };
 
 // Renders what is in `results_dir`; returns the files written. Throws

@@ -28,8 +28,8 @@ void require_file(const std::filesystem::path& file) {
 
 bonds::FailureMode mode_from_name(const std::string& name, const std::filesystem::path& file) {
     using bonds::FailureMode;
-    for (const FailureMode m : {FailureMode::none, FailureMode::tensile, FailureMode::shear_compression,
-                                FailureMode::shear_tension})
+    for (const FailureMode m :
+         {FailureMode::none, FailureMode::tensile, FailureMode::shear_compression, FailureMode::shear_tension})
         if (bonds::failure_mode_name(m) == name) return m;
     throw file_error(file, "unknown failure_mode '" + name + "'");
 }
@@ -76,7 +76,8 @@ std::vector<SavedBond> read_bonds(const std::filesystem::path& file) {
         long long i = 0, j = 0;
         std::string mode, failure_time;
         while (in.read_row(i, j, mode, failure_time)) {
-            if (i < 0 || j < 0) throw file_error(file, "negative disc index on line " + std::to_string(in.get_file_line()));
+            if (i < 0 || j < 0)
+                throw file_error(file, "negative disc index on line " + std::to_string(in.get_file_line()));
             SavedBond b;
             b.i = static_cast<std::size_t>(i);
             b.j = static_cast<std::size_t>(j);

@@ -12,8 +12,7 @@ namespace {
 constexpr int kPlotWidth_px = 1400, kPlotHeight_px = 800;
 const char* const kTimeLabel = "time t (s)";
 
-Series column_series(const Timeseries& t, const std::string& column, std::string name, Rgb colour,
-                     double scale = 1.0) {
+Series column_series(const Timeseries& t, const std::string& column, std::string name, Rgb colour, double scale = 1.0) {
     Series s;
     s.name = std::move(name);
     s.x = t.column("time_s");
@@ -135,19 +134,19 @@ std::vector<std::filesystem::path> write_run_plots(const std::filesystem::path& 
         // Two panels, one above the other, on one time axis.
         const PlotSpec vertical = tool_force_plot(timeseries, scenario, true);
         const PlotSpec horizontal = tool_force_plot(timeseries, scenario, false);
-        written.push_back(write_image(folder / "tool_forces", format, kPlotWidth_px, 2 * kPlotHeight_px,
-                                      [&](cairo_t* cr) {
-                                          draw_plot(cr, whole, vertical);
-                                          draw_plot(cr, {0, kPlotHeight_px, kPlotWidth_px, kPlotHeight_px}, horizontal);
-                                      }));
+        written.push_back(
+            write_image(folder / "tool_forces", format, kPlotWidth_px, 2 * kPlotHeight_px, [&](cairo_t* cr) {
+                draw_plot(cr, whole, vertical);
+                draw_plot(cr, {0, kPlotHeight_px, kPlotWidth_px, kPlotHeight_px}, horizontal);
+            }));
     }
     if (const PlotSpec force = prescribed_disc_plot(timeseries, false); !force.series.empty()) {
         const PlotSpec torque = prescribed_disc_plot(timeseries, true);
-        written.push_back(write_image(folder / "prescribed_discs", format, kPlotWidth_px, 2 * kPlotHeight_px,
-                                      [&](cairo_t* cr) {
-                                          draw_plot(cr, whole, force);
-                                          draw_plot(cr, {0, kPlotHeight_px, kPlotWidth_px, kPlotHeight_px}, torque);
-                                      }));
+        written.push_back(
+            write_image(folder / "prescribed_discs", format, kPlotWidth_px, 2 * kPlotHeight_px, [&](cairo_t* cr) {
+                draw_plot(cr, whole, force);
+                draw_plot(cr, {0, kPlotHeight_px, kPlotWidth_px, kPlotHeight_px}, torque);
+            }));
     }
     one("kinetic_energy", kinetic_energy_plot(timeseries));
     one("surface_profile", surface_profile_plot(surface_profile(initial, scenario.bin.width_m),

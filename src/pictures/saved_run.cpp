@@ -31,8 +31,8 @@ double highest_point_m(const Scenario& s, const std::vector<DrawnState>& states)
 
 void check_matches(const DiscPositions& discs, const DiscPositions& initial, const fs::path& file) {
     if (discs.size() != initial.size())
-        throw std::runtime_error(file.string() + ": " + std::to_string(discs.size()) + " discs, particles_initial.csv " +
-                                 std::to_string(initial.size()));
+        throw std::runtime_error(file.string() + ": " + std::to_string(discs.size()) +
+                                 " discs, particles_initial.csv " + std::to_string(initial.size()));
 }
 
 // The simulated end time: summary.json, else the last timeseries row.
@@ -40,7 +40,8 @@ double end_time_s(const fs::path& dir, const Timeseries& timeseries, const Scena
     std::ifstream in(dir / "summary.json");
     if (in) {
         const auto summary = nlohmann::json::parse(in, nullptr, false);
-        if (summary.is_object() && summary.contains("simulated_time_s")) return summary["simulated_time_s"].get<double>();
+        if (summary.is_object() && summary.contains("simulated_time_s"))
+            return summary["simulated_time_s"].get<double>();
     }
     if (timeseries.has("time_s") && !timeseries.column("time_s").empty()) return timeseries.column("time_s").back();
     return s.run.duration_s;

@@ -14,8 +14,8 @@
 namespace soilbin::pictures {
 
 struct DrawnState {
-    BinState bin;          // bin.discs points at discs
-    std::string stem;      // picture file name without extension: snapshot_00250ms, final
+    BinState bin;      // bin.discs points at discs
+    std::string stem;  // picture file name without extension: snapshot_00250ms, final
     DiscPositions discs;
 };
 

@@ -10,8 +10,8 @@ namespace soilbin::pictures {
 enum class Align { start, centre, end };  // along x: left, centre, right; along y: top, middle, bottom
 
 // Draws `text` of height size_px with its box aligned to (x, y); returns its width in pixels.
-double draw_text(cairo_t* cr, double x, double y, const std::string& text, double size_px, Align horizontal = Align::start,
-                 Align vertical = Align::start, bool bold = false);
+double draw_text(cairo_t* cr, double x, double y, const std::string& text, double size_px,
+                 Align horizontal = Align::start, Align vertical = Align::start, bool bold = false);
 double text_width(cairo_t* cr, const std::string& text, double size_px, bool bold = false);
 
 }  // namespace soilbin::pictures

@@ -36,7 +36,8 @@ std::vector<ZoneOutline> zone_outlines(const SavedRun& run) {
     // As failure_metrics() does, on the same files, with the same settings.
     const metrics::MetricsSettings settings;
     const DiscPositions& final_discs = run.final_state().discs;
-    const metrics::CellGrid grid = metrics::grid_over(run.initial, final_discs, run.scenario.bin.width_m, settings.cell_m);
+    const metrics::CellGrid grid =
+        metrics::grid_over(run.initial, final_discs, run.scenario.bin.width_m, settings.cell_m);
     const metrics::BondCounts counts = metrics::count_bonds(grid, run.initial, run.bonds);
     const std::vector<bool> failed = metrics::failed_cells(counts, settings.failed_threshold);
     const std::vector<Vec2> broken = metrics::broken_bond_positions(run.initial, run.bonds);

@@ -183,15 +183,15 @@ std::vector<double> read_snapshots(TomlReader& r, const RunSettings& run, const 
         if (run.duration_s - times.back() >= kSnapshotSpacing_s) times.push_back(run.duration_s);
         return times;
     }
-    const auto given = r.number_array(key, "s, increasing times in [0, run.duration_s] to save for the pictures",
-                                      P::optional);
+    const auto given =
+        r.number_array(key, "s, increasing times in [0, run.duration_s] to save for the pictures", P::optional);
     if (!given) return {};
     for (std::size_t i = 0; i < given->size(); ++i) {
         const std::string element = key + "[" + std::to_string(i) + "]";
         const double t = (*given)[i];
         if (!(t >= 0.0 && t <= run.duration_s))
-            r.error_at(element, element + " = " + number_text(t) + " must be in [0, run.duration_s = " +
-                                    number_text(run.duration_s) + "]");
+            r.error_at(element, element + " = " + number_text(t) +
+                                    " must be in [0, run.duration_s = " + number_text(run.duration_s) + "]");
         else if (i > 0 && !(t - (*given)[i - 1] >= kSnapshotSpacing_s - 1e-12))
             r.error_at(element, element + " = " + number_text(t) + " must be at least 1 ms after " + key + "[" +
                                     std::to_string(i - 1) + "] = " + number_text((*given)[i - 1]) +
@@ -237,24 +237,24 @@ CompareTolerances read_compare(TomlReader& r) {
     auto read = [&r](const char* key, const char* hint, double fallback) {
         return optional_or(r, key, hint, kNonNegative, fallback);
     };
-    c.bonds_broken_rel = read("compare.bonds_broken_rel", "relative tolerance of each failure mode's count, >= 0",
-                              c.bonds_broken_rel);
-    c.bonds_broken_abs = read("compare.bonds_broken_abs", "bonds, absolute tolerance of each mode's count, >= 0",
-                              c.bonds_broken_abs);
-    c.first_failure_s = read("compare.first_failure_s", "s, tolerance of the first failure's time, >= 0",
-                             c.first_failure_s);
-    c.peak_force_rel = read("compare.peak_force_rel", "relative tolerance of each tool's peak force, >= 0",
-                            c.peak_force_rel);
+    c.bonds_broken_rel =
+        read("compare.bonds_broken_rel", "relative tolerance of each failure mode's count, >= 0", c.bonds_broken_rel);
+    c.bonds_broken_abs =
+        read("compare.bonds_broken_abs", "bonds, absolute tolerance of each mode's count, >= 0", c.bonds_broken_abs);
+    c.first_failure_s =
+        read("compare.first_failure_s", "s, tolerance of the first failure's time, >= 0", c.first_failure_s);
+    c.peak_force_rel =
+        read("compare.peak_force_rel", "relative tolerance of each tool's peak force, >= 0", c.peak_force_rel);
     c.work_rel = read("compare.work_rel", "relative tolerance of each tool's work, >= 0", c.work_rel);
-    c.kinetic_energy_rel = read("compare.kinetic_energy_rel",
-                                "RMS difference of the kinetic energy histories over the reference's RMS, >= 0",
-                                c.kinetic_energy_rel);
-    c.positions_rms_m = read("compare.positions_rms_m", "m, RMS distance of the final positions, >= 0",
-                             c.positions_rms_m);
-    c.broken_map_overlap = read("compare.broken_map_overlap", "least overlap of the broken-bond maps, in [0, 1]",
-                                c.broken_map_overlap);
-    c.map_cell_m = optional_or(r, "compare.map_cell_m", "m, cell size of the broken-bond maps, > 0", kPositive,
-                               c.map_cell_m);
+    c.kinetic_energy_rel =
+        read("compare.kinetic_energy_rel",
+             "RMS difference of the kinetic energy histories over the reference's RMS, >= 0", c.kinetic_energy_rel);
+    c.positions_rms_m =
+        read("compare.positions_rms_m", "m, RMS distance of the final positions, >= 0", c.positions_rms_m);
+    c.broken_map_overlap =
+        read("compare.broken_map_overlap", "least overlap of the broken-bond maps, in [0, 1]", c.broken_map_overlap);
+    c.map_cell_m =
+        optional_or(r, "compare.map_cell_m", "m, cell size of the broken-bond maps, > 0", kPositive, c.map_cell_m);
     return c;
 }
 
@@ -281,15 +281,15 @@ fs::path resolve_beside(const fs::path& scenario_file, const fs::path& relative)
 // cover more than the densest packing of equal discs, pi / sqrt(12) = 0.907.
 void read_growth(TomlReader& r, PackingSettings& p) {
     constexpr double kDensest = 0.9069, kStartLimit = 0.5;
-    p.solid_fraction = optional_or(r, "packing.solid_fraction",
-                                   "share of the fill's area the discs cover at full size, in (0, 0.907)", kOpenUnit,
-                                   p.solid_fraction);
+    p.solid_fraction =
+        optional_or(r, "packing.solid_fraction", "share of the fill's area the discs cover at full size, in (0, 0.907)",
+                    kOpenUnit, p.solid_fraction);
     if (p.solid_fraction >= kDensest)
         r.error_at("packing.solid_fraction", "packing.solid_fraction = " + number_text(p.solid_fraction) +
                                                  " must be below 0.907, the densest packing of discs");
-    p.grow_start_ratio = optional_or(r, "packing.grow_start_ratio",
-                                     "the start's radii as a share of the full radii, in (0, 1)", kOpenUnit,
-                                     p.grow_start_ratio);
+    p.grow_start_ratio =
+        optional_or(r, "packing.grow_start_ratio", "the start's radii as a share of the full radii, in (0, 1)",
+                    kOpenUnit, p.grow_start_ratio);
     const double start_cover = p.solid_fraction * p.grow_start_ratio * p.grow_start_ratio;
     if (start_cover > kStartLimit)
         r.error_at("packing.grow_start_ratio",
@@ -339,14 +339,15 @@ void read_file_packing(TomlReader& r, PackingSettings& p, const fs::path& scenar
                        "packing.file = \"" + *file + "\": no such file (looked for " + p.file.string() + ")");
     }
     p.settle_s = optional_or(r, "packing.settle_s", "s, longest settling time, >= 0", kNonNegative, 0.0);
-    ignore_keys(r, "packing", {"fractions", "spacing_m", "fill_height_m", "solid_fraction", "grow_start_ratio", "grow_s"});
+    ignore_keys(r, "packing",
+                {"fractions", "spacing_m", "fill_height_m", "solid_fraction", "grow_start_ratio", "grow_s"});
 }
 
 PackingSettings read_packing(TomlReader& r, double bin_depth_m, const fs::path& scenario_file) {
     PackingSettings p;
     r.table("packing", "the element types and how they are placed", P::required);
-    const auto kind =
-        read_kind(r, "packing.kind", "how discs are placed", {"grown", "lattice", "rows", "file"}, std::string("lattice"));
+    const auto kind = read_kind(r, "packing.kind", "how discs are placed", {"grown", "lattice", "rows", "file"},
+                                std::string("lattice"));
     p.diameters_m = required_array(r, "packing.diameters_m", "m, one per element type, each > 0", kPositive);
     p.masses_kg = required_array(r, "packing.masses_kg", "kg, one per element type, each > 0", kPositive);
     if (r.has("packing.masses_kg") && !p.masses_kg.empty() && p.masses_kg.size() != p.diameters_m.size())
@@ -360,17 +361,18 @@ PackingSettings read_packing(TomlReader& r, double bin_depth_m, const fs::path& 
         p.kind = PackingKind::file;
         read_file_packing(r, p, scenario_file);
     } else {
-        ignore_keys(r, "packing", {"fractions", "spacing_m", "fill_height_m", "file", "settle_s", "solid_fraction",
-                                   "grow_start_ratio", "grow_s"});
+        ignore_keys(r, "packing",
+                    {"fractions", "spacing_m", "fill_height_m", "file", "settle_s", "solid_fraction",
+                     "grow_start_ratio", "grow_s"});
     }
     p.settle_ke_per_disc_J =
         optional_or(r, "packing.settle_ke_per_disc_J", "J, settling ends below this mean kinetic energy per disc, > 0",
                     kPositive, p.settle_ke_per_disc_J);
     p.settle_damping_per_s = optional_or(r, "packing.settle_damping_per_s", "1/s, viscous damping while settling, >= 0",
                                          kNonNegative, p.settle_damping_per_s);
-    p.settle_friction_deg = optional_or(r, "packing.settle_friction_deg",
-                                        "deg, friction while settling (discs and walls), in [0, 90)", kAngle,
-                                        p.settle_friction_deg);
+    p.settle_friction_deg =
+        optional_or(r, "packing.settle_friction_deg", "deg, friction while settling (discs and walls), in [0, 90)",
+                    kAngle, p.settle_friction_deg);
     return p;
 }
 
@@ -573,12 +575,9 @@ std::vector<ReadTool> read_tools(TomlReader& r, double default_friction_deg) {
 // checking both checks the whole motion.
 std::vector<Vec2> offsets_to_check_m(const MotionSettings& m) {
     switch (m.kind) {
-        case MotionKind::sine:
-            return {{0.0, 0.0}, {0.0, -m.amplitude_m}, {0.0, m.amplitude_m}};
-        case MotionKind::linear:
-            return {{0.0, 0.0}, m.duration_s * m.velocity_m_per_s};
-        case MotionKind::fixed:
-            break;
+        case MotionKind::sine: return {{0.0, 0.0}, {0.0, -m.amplitude_m}, {0.0, m.amplitude_m}};
+        case MotionKind::linear: return {{0.0, 0.0}, m.duration_s * m.velocity_m_per_s};
+        case MotionKind::fixed: break;
     }
     return {{0.0, 0.0}};
 }

@@ -33,26 +33,26 @@ struct RunSettings {
 struct BinSettings {
     double width_m = 0.0;
     double depth_m = 0.0;
-    double wall_friction_deg = 0.0;   // disc-wall friction; walls carry no cohesion
+    double wall_friction_deg = 0.0;  // disc-wall friction; walls carry no cohesion
 };
 
 enum class PackingKind { grown, lattice, rows, file };
 
 struct PackingSettings {
     PackingKind kind = PackingKind::lattice;
-    std::vector<double> diameters_m;   // one entry per element type
-    std::vector<double> masses_kg;     // same length as diameters_m
-    std::vector<double> fractions;     // grown, lattice, rows: number fraction of each type, sums to 1
-    std::filesystem::path file;        // file: CSV of x_m, y_m, r_m (absolute after loading)
-    double spacing_m = 0.0;            // lattice: centre spacing in a row (0: the largest diameter)
-    double fill_height_m = 0.0;        // grown, lattice, rows: height filled above the floor before settling
-    double solid_fraction = 0.84;      // grown: area share the discs would cover in the fill at full size
-    double grow_start_ratio = 0.7;     // grown: radii at the random start, as a share of the full radii
-    double grow_s = 0.1;               // grown: simulated time over which the radii grow to full size
-    double settle_s = 0.0;             // longest settling time (0: no settling)
-    double settle_ke_per_disc_J = 1e-8;    // settling ends once the mean kinetic energy falls below
-    double settle_damping_per_s = 10.0;    // viscous damping during settling only
-    double settle_friction_deg = 0.0;      // friction between discs and with the walls while settling
+    std::vector<double> diameters_m;     // one entry per element type
+    std::vector<double> masses_kg;       // same length as diameters_m
+    std::vector<double> fractions;       // grown, lattice, rows: number fraction of each type, sums to 1
+    std::filesystem::path file;          // file: CSV of x_m, y_m, r_m (absolute after loading)
+    double spacing_m = 0.0;              // lattice: centre spacing in a row (0: the largest diameter)
+    double fill_height_m = 0.0;          // grown, lattice, rows: height filled above the floor before settling
+    double solid_fraction = 0.84;        // grown: area share the discs would cover in the fill at full size
+    double grow_start_ratio = 0.7;       // grown: radii at the random start, as a share of the full radii
+    double grow_s = 0.1;                 // grown: simulated time over which the radii grow to full size
+    double settle_s = 0.0;               // longest settling time (0: no settling)
+    double settle_ke_per_disc_J = 1e-8;  // settling ends once the mean kinetic energy falls below
+    double settle_damping_per_s = 10.0;  // viscous damping during settling only
+    double settle_friction_deg = 0.0;    // friction between discs and with the walls while settling
 };
 
 enum class DampingScheme {
@@ -61,12 +61,12 @@ enum class DampingScheme {
 };
 
 struct ContactSettings {
-    double kn_N_per_m = 0.0;     // k_np: normal spring in compression (eq. 2)
-    double kt_N_per_m = 0.0;     // k_t: normal spring in tension (eq. 3)
-    double ks_N_per_m = 0.0;     // k_sp: tangential spring (eq. 4)
-    double friction_deg = 0.0;   // phi (eqs. 5, 9, 10)
-    double cohesion_N = 0.0;     // C (eqs. 5, 6)
-    double dc = 0.0;             // d_c: coefficient for tensile failure (eq. 1), in (0, 1)
+    double kn_N_per_m = 0.0;    // k_np: normal spring in compression (eq. 2)
+    double kt_N_per_m = 0.0;    // k_t: normal spring in tension (eq. 3)
+    double ks_N_per_m = 0.0;    // k_sp: tangential spring (eq. 4)
+    double friction_deg = 0.0;  // phi (eqs. 5, 9, 10)
+    double cohesion_N = 0.0;    // C (eqs. 5, 6)
+    double dc = 0.0;            // d_c: coefficient for tensile failure (eq. 1), in (0, 1)
     // Dashpots; a negative value means "derive it as sqrt(2 m_2 k)" (section 2.5).
     double eta_n_Ns_per_m = -1.0;
     double eta_t_Ns_per_m = -1.0;
@@ -85,18 +85,18 @@ enum class MotionKind { fixed, sine, linear };
 
 struct MotionSettings {
     MotionKind kind = MotionKind::fixed;
-    double amplitude_m = 0.0;          // sine: displacement -A cos(2 pi f (t - t0))
-    double frequency_Hz = 0.0;         // sine
-    double start_s = 0.0;              // t0
-    double duration_s = 0.0;           // T: the motion acts during [t0, t0 + T]
-    Vec2 velocity_m_per_s{};           // linear: constant velocity during [t0, t0 + T]
+    double amplitude_m = 0.0;   // sine: displacement -A cos(2 pi f (t - t0))
+    double frequency_Hz = 0.0;  // sine
+    double start_s = 0.0;       // t0
+    double duration_s = 0.0;    // T: the motion acts during [t0, t0 + T]
+    Vec2 velocity_m_per_s{};    // linear: constant velocity during [t0, t0 + T]
 };
 
 struct ToolSettings {
     std::string name;
-    std::vector<ConvexPiece> pieces;   // polygons and arcs, already split into convex pieces
+    std::vector<ConvexPiece> pieces;  // polygons and arcs, already split into convex pieces
     MotionSettings motion;
-    double friction_deg = 0.0;         // disc-tool friction; tools carry no cohesion
+    double friction_deg = 0.0;  // disc-tool friction; tools carry no cohesion
 };
 
 // Settings of the Box2D hybrid engine only (docs/box2d-engine.md).
@@ -107,21 +107,21 @@ struct Box2dSettings {
 // How closely `soilbin compare` expects the two engines to agree
 // (docs/box2d-engine.md explains each default).
 struct CompareTolerances {
-    double bonds_broken_rel = 0.25;       // each mode's count: relative to the reference...
-    double bonds_broken_abs = 10.0;       // ...or this many bonds, whichever is larger
-    double first_failure_s = 0.002;       // s
-    double peak_force_rel = 0.05;         // each tool
-    double work_rel = 0.20;               // each tool
-    double kinetic_energy_rel = 0.20;     // RMS difference of the histories over the reference's RMS
-    double positions_rms_m = 0.004;       // RMS distance between the final positions of each disc
-    double broken_map_overlap = 0.60;     // least weighted overlap of the two maps of broken bonds
-    double map_cell_m = 0.04;             // cell size of those maps
+    double bonds_broken_rel = 0.25;    // each mode's count: relative to the reference...
+    double bonds_broken_abs = 10.0;    // ...or this many bonds, whichever is larger
+    double first_failure_s = 0.002;    // s
+    double peak_force_rel = 0.05;      // each tool
+    double work_rel = 0.20;            // each tool
+    double kinetic_energy_rel = 0.20;  // RMS difference of the histories over the reference's RMS
+    double positions_rms_m = 0.004;    // RMS distance between the final positions of each disc
+    double broken_map_overlap = 0.60;  // least weighted overlap of the two maps of broken bonds
+    double map_cell_m = 0.04;          // cell size of those maps
 };
 
 struct Scenario {
-    std::string name;                  // results go to results/<name>/ by default
+    std::string name;  // results go to results/<name>/ by default
     std::string description;
-    std::filesystem::path source_file; // the TOML file it came from
+    std::filesystem::path source_file;  // the TOML file it came from
     RunSettings run;
     BinSettings bin;
     PackingSettings packing;

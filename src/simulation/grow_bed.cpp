@@ -70,8 +70,7 @@ World grow_bed(const Scenario& s, World world, std::int64_t& steps, Progress& pr
         if (k % kCheckEvery == 0 && engine->max_overlap_m() <= kRelaxedOverlap_m) break;
         engine->step();
         ++steps;
-        progress.update("grow", steps * s.run.dt_s, 2 * stages * steps_per_stage * s.run.dt_s, steps,
-                        engine->world());
+        progress.update("grow", steps * s.run.dt_s, 2 * stages * steps_per_stage * s.run.dt_s, steps, engine->world());
     }
     world = engine->take_world();
     set_radii(world.discs, p, 1.0);

@@ -38,8 +38,7 @@ void relax_overlaps(ReferenceEngine& engine, const Scenario& s, PackingReport& r
 // threshold (checked after a quarter of the allowed time, so that a bed at
 // rest before it starts falling is not mistaken for a settled one). Returns
 // whether it did.
-bool settle(ReferenceEngine& engine, const Scenario& s, double max_time_s, PackingReport& report,
-            Progress& progress) {
+bool settle(ReferenceEngine& engine, const Scenario& s, double max_time_s, PackingReport& report, Progress& progress) {
     const PackingSettings& p = s.packing;
     engine.set_global_damping_per_s(p.settle_damping_per_s);
     const auto max_steps = static_cast<std::int64_t>(std::ceil(max_time_s / s.run.dt_s));

@@ -38,8 +38,9 @@ nlohmann::json run_simulation(const Scenario& s, const RunOptions& options) {
         SharedBed bed = read_shared_bed(shared, options.bed_key, s);
         prepared = std::move(bed.prepared);
         settle_wall_time_s = bed.settle_wall_time_s;  // the bed's own, so the summary is the run's as if alone
-        progress.message("packing: the shared bed " + shared.string() + ", " + std::to_string(prepared.world.discs.size()) +
-                         " discs, " + std::to_string(prepared.report.bonds_installed) + " bonds");
+        progress.message("packing: the shared bed " + shared.string() + ", " +
+                         std::to_string(prepared.world.discs.size()) + " discs, " +
+                         std::to_string(prepared.report.bonds_installed) + " bonds");
     } else {
         prepared = prepare_packing(s, progress);
         settle_wall_time_s = seconds_since(settle_start);
@@ -85,7 +86,8 @@ EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const 
     run.summary["metrics"] = metrics::failure_metrics(metrics::metrics_input(s, bed_at_bonding, engine->world()));
     std::filesystem::create_directories(options.out_dir);
     const auto& out = options.out_dir;
-    if (!options.resolved_scenario_toml.empty()) write_file_atomically(out / "scenario.toml", options.resolved_scenario_toml);
+    if (!options.resolved_scenario_toml.empty())
+        write_file_atomically(out / "scenario.toml", options.resolved_scenario_toml);
     write_file_atomically(out / "particles_initial.csv", particles_initial);
     write_file_atomically(out / "particles_final.csv", particles_csv(engine->world().discs));
     write_file_atomically(out / "bonds_final.csv", bonds_csv(engine->world().bonds));
@@ -93,8 +95,8 @@ EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const 
     snapshots.write(out);
     frames.write(out);
     write_file_atomically(out / "summary.json", run.summary.dump(2) + "\n");
-    progress.message(phase + ": " + std::to_string(steps) + " steps in " + std::to_string(timing.wall_time_s) +
-                     " s, " + std::to_string(static_cast<long long>(run.summary["particle_steps_per_second"].get<double>())) +
+    progress.message(phase + ": " + std::to_string(steps) + " steps in " + std::to_string(timing.wall_time_s) + " s, " +
+                     std::to_string(static_cast<long long>(run.summary["particle_steps_per_second"].get<double>())) +
                      " particle-steps/s; results in " + out.string());
     run.engine = std::move(engine);
     return run;

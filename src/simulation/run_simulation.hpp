@@ -16,14 +16,14 @@ namespace soilbin {
 
 struct RunOptions {
     std::string engine = "reference";
-    std::filesystem::path out_dir;      // created if missing; files inside are replaced whole
+    std::filesystem::path out_dir;  // created if missing; files inside are replaced whole
     int threads = 1;
     bool show_progress = true;
-    std::string resolved_scenario_toml; // saved as scenario.toml beside the results (may be empty)
+    std::string resolved_scenario_toml;  // saved as scenario.toml beside the results (may be empty)
     // A bed shared between runs (shared_bed.hpp): read from this file where
     // it exists, else prepared and saved there. Empty: the run prepares its own.
     std::filesystem::path shared_bed_file;
-    std::string bed_key;                // the scenario's bed_key(), with a shared bed
+    std::string bed_key;  // the scenario's bed_key(), with a shared bed
 };
 
 // Runs the scenario and writes summary.json, timeseries.csv,

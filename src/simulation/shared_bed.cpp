@@ -16,9 +16,9 @@ namespace soilbin {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kAfterBondingKeys = {
-    "name",          "description",           "contact.kt_N_per_m", "contact.eta_t_Ns_per_m",
-    "contact.cohesion_N", "contact.dc",       "run.duration_s",     "run.output_every_s",
-    "run.snapshots_s", "run.frames_every_s",  "compare",            "box2d"};
+    "name",       "description",    "contact.kt_N_per_m", "contact.eta_t_Ns_per_m", "contact.cohesion_N",
+    "contact.dc", "run.duration_s", "run.output_every_s", "run.snapshots_s",        "run.frames_every_s",
+    "compare",    "box2d"};
 
 // The report in the bed's header, every field by its name.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PackingReport, initial_discs, trimmed_discs, carved_discs, initial_max_overlap_m,
@@ -63,7 +63,8 @@ public:
     Reader(const std::string& bytes, std::size_t at, const fs::path& file) : bytes_(bytes), at_(at), file_(file) {}
     template <class T>
     void get(std::vector<T>& v, std::size_t n) {
-        if (bytes_.size() - at_ < n * sizeof(T)) throw std::runtime_error(file_.string() + ": the bed file is cut short");
+        if (bytes_.size() - at_ < n * sizeof(T))
+            throw std::runtime_error(file_.string() + ": the bed file is cut short");
         v.resize(n);
         std::memcpy(v.data(), bytes_.data() + at_, n * sizeof(T));
         at_ += n * sizeof(T);
@@ -93,14 +94,13 @@ void write_shared_bed(const fs::path& file, const std::string& key, const Prepar
                       double settle_wall_time_s) {
     const PackingReport& r = prepared.report;
     const World& w = prepared.world;
-    nlohmann::json header = {
-        {"key", key},
-        {"discs", w.discs.size()},
-        {"bonds", w.bonds.size()},
-        {"settle_wall_time_s", settle_wall_time_s},
-        {"touching_pairs", w.touching_pairs},
-        {"tool_contacts", w.tool_contacts},
-        {"report", r}};
+    nlohmann::json header = {{"key", key},
+                             {"discs", w.discs.size()},
+                             {"bonds", w.bonds.size()},
+                             {"settle_wall_time_s", settle_wall_time_s},
+                             {"touching_pairs", w.touching_pairs},
+                             {"tool_contacts", w.tool_contacts},
+                             {"report", r}};
     const std::string header_text = header.dump();
     std::string out(kMagic, sizeof kMagic);
     const std::uint64_t header_bytes = header_text.size();
@@ -129,11 +129,12 @@ SharedBed read_shared_bed(const fs::path& file, const std::string& key, const Sc
         throw std::runtime_error(file.string() + ": not a soilbin bed file");
     std::memcpy(&header_bytes, bytes.data() + sizeof kMagic, sizeof header_bytes);
     const std::size_t header_at = sizeof kMagic + sizeof header_bytes;
-    if (bytes.size() - header_at < header_bytes) throw std::runtime_error(file.string() + ": the bed file is cut short");
+    if (bytes.size() - header_at < header_bytes)
+        throw std::runtime_error(file.string() + ": the bed file is cut short");
     const nlohmann::json header = nlohmann::json::parse(bytes.substr(header_at, header_bytes));
     if (header.at("key") != key)
-        throw std::runtime_error(file.string() + ": a bed of another scenario (key " + header.at("key").get<std::string>() +
-                                 ", this run's " + key + ")");
+        throw std::runtime_error(file.string() + ": a bed of another scenario (key " +
+                                 header.at("key").get<std::string>() + ", this run's " + key + ")");
     SharedBed bed;
     bed.prepared.report = header.at("report").get<PackingReport>();
     bed.settle_wall_time_s = header.at("settle_wall_time_s");

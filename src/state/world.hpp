@@ -18,7 +18,7 @@ struct Discs {
     std::vector<double> vx_m_per_s, vy_m_per_s;
     std::vector<double> w_rad_per_s, angle_rad;
     std::vector<double> r_m, m_kg, inertia_kgm2;  // I = m r^2 / 2 (solid disc)
-    std::vector<std::uint8_t> type;                // index into packing.diameters_m
+    std::vector<std::uint8_t> type;               // index into packing.diameters_m
     // Prescribed discs keep their velocity whatever the forces (micro tests).
     std::vector<std::uint8_t> prescribed;
     // Net force and torque (contacts, bonds, gravity, damping) of the last
@@ -47,23 +47,23 @@ struct Discs {
 };
 
 struct Tool {
-    ToolSettings settings;       // shape and motion (a copy: a World owns all it needs)
+    ToolSettings settings;           // shape and motion (a copy: a World owns all it needs)
     std::vector<Box> piece_boxes_m;  // bounding box of each piece at the nominal position
-    Vec2 offset_m{};             // current displacement from the nominal position
-    Vec2 velocity_m_per_s{};     // velocity on the current step (motion.hpp)
+    Vec2 offset_m{};                 // current displacement from the nominal position
+    Vec2 velocity_m_per_s{};         // velocity on the current step (motion.hpp)
     // What the soil exerts on the tool during the last step, and its history.
     Vec2 force_N{};
-    double moment_Nm = 0.0;      // about the tool's nominal origin shifted by offset_m
-    double peak_force_N = 0.0;   // largest |force| so far
-    Vec2 peak_abs_force_N{};     // largest |Fx| and |Fy| so far
-    double work_on_soil_J = 0.0; // sum of -force . velocity dt
+    double moment_Nm = 0.0;       // about the tool's nominal origin shifted by offset_m
+    double peak_force_N = 0.0;    // largest |force| so far
+    Vec2 peak_abs_force_N{};      // largest |Fx| and |Fy| so far
+    double work_on_soil_J = 0.0;  // sum of -force . velocity dt
 };
 
 struct World {
     Discs discs;
     bonds::BondTable bonds;
     std::vector<Tool> tools;
-    double time_s = 0.0;           // simulated time of the run (settling excluded)
+    double time_s = 0.0;  // simulated time of the run (settling excluded)
     std::int64_t step = 0;
     std::size_t touching_pairs = 0;  // disc-disc pairs with overlap > 0 after the last step
     std::size_t tool_contacts = 0;   // disc-tool contacts after the last step

@@ -51,8 +51,8 @@ bool run_point_logged(const Plan& plan, std::size_t index, const SweepOptions& o
 std::size_t deal(const Plan& plan, const SweepOptions& options, int ranks) {
     PointQueue queue(plan, options);
     if (!options.quiet)
-        std::fprintf(stderr, "sweep: %zu points, %zu done before, %zu to run on %d MPI worker ranks (rank 0 deals)\n", plan.points.size(),
-                     queue.done_before(), queue.waiting(), ranks - 1);
+        std::fprintf(stderr, "sweep: %zu points, %zu done before, %zu to run on %d MPI worker ranks (rank 0 deals)\n",
+                     plan.points.size(), queue.done_before(), queue.waiting(), ranks - 1);
     SweepProgress progress(plan, options, queue.waiting());
     std::vector<std::size_t> failed;
     std::vector<int> idle;

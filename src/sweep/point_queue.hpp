@@ -31,8 +31,8 @@ public:
 private:
     const SweepOptions& options_;
     std::vector<std::size_t> waiting_;
-    std::vector<std::string> keys_;      // each point's bed key
-    std::vector<std::string> making_;    // the bed key a started point settles, or ""
+    std::vector<std::string> keys_;    // each point's bed key
+    std::vector<std::string> making_;  // the bed key a started point settles, or ""
     std::set<std::string> being_made_;
     std::size_t done_before_ = 0;
 };

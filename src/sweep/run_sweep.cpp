@@ -136,7 +136,8 @@ std::size_t run_sweep(const Plan& plan, const SweepOptions& options) {
     fs::create_directories(options.out_dir / "logs");
     PointQueue queue(plan, options);
     if (!options.quiet)
-        std::fprintf(stderr, "sweep: %zu points (%zu grid points x %zu seeds), %zu done before, %zu to run, %d at a time\n",
+        std::fprintf(stderr,
+                     "sweep: %zu points (%zu grid points x %zu seeds), %zu done before, %zu to run, %d at a time\n",
                      plan.points.size(), plan.grid_points, plan.axes.back().values.size(), queue.done_before(),
                      queue.waiting(), options.jobs);
     SweepProgress progress(plan, options, queue.waiting());
@@ -159,7 +160,8 @@ std::size_t run_sweep(const Plan& plan, const SweepOptions& options) {
         const auto [index, began] = it->second;
         running.erase(it);
         queue.finished(index);
-        const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && point_done(options.out_dir, plan.points[index]);
+        const bool ok =
+            WIFEXITED(status) && WEXITSTATUS(status) == 0 && point_done(options.out_dir, plan.points[index]);
         if (!ok) failed.push_back(index);
         progress.finished(index, ok, seconds_since(began), queue.waiting() + running.size());
     }

@@ -27,9 +27,9 @@ struct SweepOptions {
     int jobs = 1;     // points run at once, each in a process of its own
     int threads = 1;  // per point
     bool quiet = false;
-    bool pictures = true;  // plots/ and montage.png (sweep_pictures.hpp) with the tables
-    std::string command_line;                 // for sweep.json
-    std::vector<std::string> point_command;   // argv of this sweep for one point: `--point I` is appended
+    bool pictures = true;                    // plots/ and montage.png (sweep_pictures.hpp) with the tables
+    std::string command_line;                // for sweep.json
+    std::vector<std::string> point_command;  // argv of this sweep for one point: `--point I` is appended
 };
 
 // Checks the folder holds this sweep or none, and claims it (sweep_plan.json).

@@ -121,7 +121,8 @@ std::vector<fs::path> write_sweep_plots(const Plan& plan, const nlohmann::json& 
                     std::string label = *tool;
                     for (std::size_t b = 0; b < varied; ++b)
                         if (b != a && plan.axes[b].values.size() > 1)
-                            label += (label.empty() ? "" : ", ") + first.settings[b].first + "=" + first.settings[b].second;
+                            label +=
+                                (label.empty() ? "" : ", ") + first.settings[b].first + "=" + first.settings[b].second;
                     members[label].push_back(g);
                 }
                 for (const auto& [label, gs] : members) {
@@ -140,8 +141,10 @@ std::vector<fs::path> write_sweep_plots(const Plan& plan, const nlohmann::json& 
                         mean.x.push_back(xv);
                         mean.y.push_back(m);
                         if (!std::isnan(sd)) {  // a bar of one sd each side with its caps, then a break
-                            spread.x.insert(spread.x.end(), {xv, xv, NAN, xv - cap, xv + cap, NAN, xv - cap, xv + cap, NAN});
-                            spread.y.insert(spread.y.end(), {m - sd, m + sd, NAN, m - sd, m - sd, NAN, m + sd, m + sd, NAN});
+                            spread.x.insert(spread.x.end(),
+                                            {xv, xv, NAN, xv - cap, xv + cap, NAN, xv - cap, xv + cap, NAN});
+                            spread.y.insert(spread.y.end(),
+                                            {m - sd, m + sd, NAN, m - sd, m - sd, NAN, m + sd, m + sd, NAN});
                         }
                     }
                     if (mean.x.empty()) continue;
@@ -152,10 +155,10 @@ std::vector<fs::path> write_sweep_plots(const Plan& plan, const nlohmann::json& 
             if (plot.series.empty()) continue;
             const fs::path stem = out_dir / "plots" / (file_name(pattern) + "_vs_" + file_name(axis.key));
             fs::create_directories(stem.parent_path());
-            written.push_back(pictures::write_image(stem, pictures::ImageFormat::png, kWidth_px, kHeight_px,
-                                                    [&](cairo_t* cr) {
-                                                        pictures::draw_plot(cr, {0, 0, kWidth_px, kHeight_px}, plot);
-                                                    }));
+            written.push_back(
+                pictures::write_image(stem, pictures::ImageFormat::png, kWidth_px, kHeight_px, [&](cairo_t* cr) {
+                    pictures::draw_plot(cr, {0, 0, kWidth_px, kHeight_px}, plot);
+                }));
         }
     }
     return written;

@@ -52,7 +52,8 @@ Axis parse_axis(const std::string& vary) {
     if (equals == std::string::npos || trim(vary.substr(0, equals)).empty())
         throw std::invalid_argument("--vary '" + vary + "': expected KEY=V1,V2,...");
     Axis axis{trim(vary.substr(0, equals)), {}};
-    if (trim(vary.substr(equals + 1)).empty()) throw std::invalid_argument("--vary " + axis.key + ": an empty list of values");
+    if (trim(vary.substr(equals + 1)).empty())
+        throw std::invalid_argument("--vary " + axis.key + ": an empty list of values");
     int depth = 0;
     char quote = 0;
     std::string value;

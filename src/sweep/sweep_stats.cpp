@@ -24,7 +24,8 @@ void collect(const nlohmann::json& node, const std::string& path, std::vector<st
         for (auto it = node.begin(); it != node.end(); ++it) collect(it.value(), child(it.key()), out);
     } else if (node.is_array()) {
         for (const nlohmann::json& element : node)
-            if (const nlohmann::json* name = member_name(element)) collect(element, child(name->get<std::string>()), out);
+            if (const nlohmann::json* name = member_name(element))
+                collect(element, child(name->get<std::string>()), out);
     } else if (node.is_boolean()) {
         out.emplace_back(path, node.get<bool>() ? 1.0 : 0.0);
     } else if (node.is_number()) {
@@ -42,10 +43,10 @@ std::vector<std::pair<std::string, double>> summary_scalars(const nlohmann::json
 
 double student_t_975(std::size_t dof) {
     // Two-sided 95% quantiles of Student's t, dof 1..30, then 40, 60, 120 and the normal.
-    static constexpr std::array<double, 30> kSmall = {
-        12.7062, 4.3027, 3.1824, 2.7764, 2.5706, 2.4469, 2.3646, 2.3060, 2.2622, 2.2281,
-        2.2010,  2.1788, 2.1604, 2.1448, 2.1314, 2.1199, 2.1098, 2.1009, 2.0930, 2.0860,
-        2.0796,  2.0739, 2.0687, 2.0639, 2.0595, 2.0555, 2.0518, 2.0484, 2.0452, 2.0423};
+    static constexpr std::array<double, 30> kSmall = {12.7062, 4.3027, 3.1824, 2.7764, 2.5706, 2.4469, 2.3646, 2.3060,
+                                                      2.2622,  2.2281, 2.2010, 2.1788, 2.1604, 2.1448, 2.1314, 2.1199,
+                                                      2.1098,  2.1009, 2.0930, 2.0860, 2.0796, 2.0739, 2.0687, 2.0639,
+                                                      2.0595,  2.0555, 2.0518, 2.0484, 2.0452, 2.0423};
     if (dof == 0) return NAN;
     if (dof <= kSmall.size()) return kSmall[dof - 1];
     // Beyond 30, linear in 1/dof between the tabulated points (exact to 1e-3).

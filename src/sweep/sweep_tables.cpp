@@ -22,8 +22,10 @@ struct Columns {
 
 // A number, or an empty field where there is none (NaN: a missing value, an sd of one run).
 void number_field(CsvText& csv, double value) {
-    if (std::isnan(value)) csv.field(std::string());
-    else csv.field(value);
+    if (std::isnan(value))
+        csv.field(std::string());
+    else
+        csv.field(value);
 }
 
 nlohmann::json number_json(double value) { return std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value); }

@@ -14,9 +14,9 @@
 namespace soilbin::sweep {
 
 struct SweepTables {
-    std::string runs_csv;      // sweep.csv
-    std::string summary_csv;   // sweep_summary.csv
-    nlohmann::json json;       // sweep.json
+    std::string runs_csv;     // sweep.csv
+    std::string summary_csv;  // sweep_summary.csv
+    nlohmann::json json;      // sweep.json
     std::size_t points_done = 0;
 };
 

@@ -50,8 +50,8 @@ std::string base64(std::string_view bytes) {
     }
     if (k < bytes.size()) {
         const bool two = k + 1 < bytes.size();
-        const unsigned v = static_cast<unsigned char>(bytes[k]) << 16 |
-                           (two ? static_cast<unsigned char>(bytes[k + 1]) << 8 : 0u);
+        const unsigned v =
+            static_cast<unsigned char>(bytes[k]) << 16 | (two ? static_cast<unsigned char>(bytes[k + 1]) << 8 : 0u);
         out += kAlphabet[(v >> 18) & 63];
         out += kAlphabet[(v >> 12) & 63];
         out += two ? kAlphabet[(v >> 6) & 63] : '=';

@@ -128,10 +128,22 @@ double smallest(const std::vector<double>& values) { return *std::min_element(va
 
 }  // namespace
 
-BENCHMARK(BM_reference_paper)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_reference_paper)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 BENCHMARK(BM_box2d_paper)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 // Arg: 0, 1, 2 for the 13k, 52k and 210k bins (scenarios/scaling/).
-BENCHMARK(BM_reference_scaling)->ArgName("bin")->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0)->ComputeStatistics("min", smallest);
+BENCHMARK(BM_reference_scaling)
+    ->ArgName("bin")
+    ->DenseRange(0, 2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0)
+    ->ComputeStatistics("min", smallest);
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);

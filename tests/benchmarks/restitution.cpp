@@ -13,7 +13,8 @@
 using namespace soilbin;
 
 int main() {
-    std::printf("| joints | integrated | dt = 4e-5 s | 2e-5 s | 1e-5 s | 5e-6 s | 1e-6 s |\n|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "| joints | integrated | dt = 4e-5 s | 2e-5 s | 1e-5 s | 5e-6 s | 1e-6 s |\n|---|---|---|---|---|---|---|\n");
     for (const bonds::NormalJoints joints : {bonds::NormalJoints::fig5, bonds::NormalJoints::linear}) {
         const bool fig5 = joints == bonds::NormalJoints::fig5;
         std::printf("| %s | %.4f |", fig5 ? "fig5" : "linear", std::exp(-std::numbers::pi / (fig5 ? 2.0 : 1.0)));

@@ -14,8 +14,8 @@
 // Discs::for_each_array's order; delete it when the scenario, the packing or
 // that order changes). docs/performance.md shows how to alternate two builds.
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -52,8 +52,7 @@ void get(std::ifstream& in, std::vector<T>& v) {
 
 // Every per-disc array, then the bonds' discs, in one order for both directions.
 template <class Stream, class Each>
-void each_array(Discs& d, std::vector<std::int32_t>& bond_i, std::vector<std::int32_t>& bond_j, Stream& s,
-                Each each) {
+void each_array(Discs& d, std::vector<std::int32_t>& bond_i, std::vector<std::int32_t>& bond_j, Stream& s, Each each) {
     d.for_each_array([&](auto& v) { each(s, v); });
     each(s, bond_i);
     each(s, bond_j);
@@ -116,9 +115,10 @@ int main(int argc, char** argv) {
         }
         const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         const Discs& d = engine->world().discs;
-        std::printf("discs %zu steps %d threads %d wall %.3f s  %.2f M particle-steps/s  bonds broken %zu  hash %016llx\n",
-                    d.size(), steps, threads, wall_s, static_cast<double>(d.size()) * steps / wall_s * 1e-6,
-                    engine->world().bonds.broken_total(), static_cast<unsigned long long>(state_hash(d)));
+        std::printf(
+            "discs %zu steps %d threads %d wall %.3f s  %.2f M particle-steps/s  bonds broken %zu  hash %016llx\n",
+            d.size(), steps, threads, wall_s, static_cast<double>(d.size()) * steps / wall_s * 1e-6,
+            engine->world().bonds.broken_total(), static_cast<unsigned long long>(state_hash(d)));
         if (std::getenv("SOILBIN_DETAILS")) std::fprintf(stderr, "%s\n", engine->details().dump().c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "soilbin_step_hash: %s\n", e.what());

@@ -56,8 +56,8 @@ public:
             std::printf("%-34s %9.0f %22.2f %17.1f %16s %16s\n", row.name.c_str(), row.discs, row.rate * 1e-6, row.ns,
                         cost.c_str(), fastest_cost.c_str());
         }
-        for (const auto& [name, target] : {std::pair{"BM_reference_paper/threads:1", 25e6},
-                                           std::pair{"BM_reference_paper/threads:2", 50e6}})
+        for (const auto& [name, target] :
+             {std::pair{"BM_reference_paper/threads:1", 25e6}, std::pair{"BM_reference_paper/threads:2", 50e6}})
             for (const Row& row : rows_)
                 if (row.name == name)
                     std::printf("target %s: %.0f M particle-steps/s, measured %.2f M: %s\n", name, target * 1e-6,
@@ -74,10 +74,11 @@ public:
                 const double fastest = mine != fastest_ns_.end() && theirs != fastest_ns_.end() && theirs->second > 0.0
                                            ? mine->second / theirs->second
                                            : 0.0;
-                std::printf("target %s against %s: at most %.1fx the cost per particle-step, measured %.2fx "
-                            "(%.2fx fastest runs): %s\n",
-                            row.name.c_str(), before->name.c_str(), kScalingBound, per_disc, fastest,
-                            per_disc <= kScalingBound ? "met" : "not met");
+                std::printf(
+                    "target %s against %s: at most %.1fx the cost per particle-step, measured %.2fx "
+                    "(%.2fx fastest runs): %s\n",
+                    row.name.c_str(), before->name.c_str(), kScalingBound, per_disc, fastest,
+                    per_disc <= kScalingBound ? "met" : "not met");
             }
             before = &row;
         }

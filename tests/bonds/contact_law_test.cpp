@@ -63,7 +63,7 @@ TEST_CASE("shear under compression fails at eq. 5 and then carries eq. 9", "[bon
     CHECK_FALSE(intact);
     CHECK(f.failed == FailureMode::shear_compression);
     CHECK(f.fs_N == Approx(en * testing::tan_deg(50.9)).epsilon(1e-12));  // eq. 9
-    CHECK(f.fn_N == Approx(en));                                           // eq. 2 goes on
+    CHECK(f.fn_N == Approx(en));                                          // eq. 2 goes on
 }
 
 TEST_CASE("shear under tension fails at eq. 6 and then carries nothing (eqs. 7, 8)", "[bonds]") {
@@ -111,7 +111,7 @@ LawParams law_with(NormalJoints joints) {
     p.joints = joints;
     return p;
 }
-const double eta_n = std::sqrt(2 * 0.023 * 9e5);    // 203.47 N s/m
+const double eta_n = std::sqrt(2 * 0.023 * 9e5);     // 203.47 N s/m
 const double eta_t = std::sqrt(2 * 0.023 * 6.75e5);  // 176.21 N s/m
 }  // namespace
 
@@ -177,7 +177,7 @@ TEST_CASE("Fig. 5: a wall or a tool does not pull a disc leaving it", "[bonds][j
 TEST_CASE("Fig. 5: an intact bond's compression branch does not pull, its tension branch does not push",
           "[bonds][joints]") {
     const LawParams fig5 = law_with(NormalJoints::fig5), linear = law_with(NormalJoints::linear);
-    {   // Compressed by 3e-6 m, opening at 0.1 m/s: eq. 2 gives -17.647 N.
+    {  // Compressed by 3e-6 m, opening at 0.1 m/s: eq. 2 gives -17.647 N.
         double es = 0.0;
         bool intact = true;
         const PairForce f = pair_force(fig5, {3e-6, sum_r, 0.1, 0.0}, dt, es, intact);
@@ -189,7 +189,7 @@ TEST_CASE("Fig. 5: an intact bond's compression branch does not pull, its tensio
         CHECK(g.fn_N == Approx(2.7 - 0.1 * eta_n).epsilon(1e-12));
         CHECK(g.cn_Ns_per_m == eta_n);
     }
-    {   // Opened by 1e-5 m, closing at 0.1 m/s: eq. 3 gives -6.75 + 17.621 = +10.871 N, a push.
+    {  // Opened by 1e-5 m, closing at 0.1 m/s: eq. 3 gives -6.75 + 17.621 = +10.871 N, a push.
         double es = 0.0;
         bool intact = true;
         const PairForce f = pair_force(fig5, {-1e-5, sum_r, -0.1, 0.0}, dt, es, intact);
@@ -202,7 +202,7 @@ TEST_CASE("Fig. 5: an intact bond's compression branch does not pull, its tensio
         CHECK(g.fn_N == Approx(10.871).margin(1e-3));
         CHECK(g.cn_Ns_per_m == eta_t);
     }
-    {   // Closing slowly, 0.01 m/s: -6.75 + 1.762 N still pulls, under either.
+    {  // Closing slowly, 0.01 m/s: -6.75 + 1.762 N still pulls, under either.
         for (const LawParams& p : {fig5, linear}) {
             double es = 0.0;
             bool intact = true;
@@ -219,8 +219,10 @@ TEST_CASE("Fig. 5: an intact bond's compression branch does not pull, its tensio
             const PairForce f = pair_force(fig5, {delta, sum_r, vn, 0.0}, dt, es, intact);
             INFO("delta " << delta << " vn " << vn);
             REQUIRE(intact);
-            if (delta > 0.0) CHECK(f.fn_N >= 0.0);
-            else CHECK(f.fn_N <= 0.0);
+            if (delta > 0.0)
+                CHECK(f.fn_N >= 0.0);
+            else
+                CHECK(f.fn_N <= 0.0);
         }
 }
 

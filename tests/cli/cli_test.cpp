@@ -39,8 +39,8 @@ TEST_CASE("a scenario that fails validation is refused and nothing is written", 
 
 TEST_CASE("the box2d engine runs the same scenario and reports what is its own", "[cli]") {
     const fs::path out = scratch / "box2d";
-    const auto r = run_soilbin("run " + small_bin + " --quiet --engine box2d --set run.duration_s=0.01 --out " +
-                               out.string());
+    const auto r =
+        run_soilbin("run " + small_bin + " --quiet --engine box2d --set run.duration_s=0.01 --out " + out.string());
     REQUIRE(r.exit_code == 0);
     const auto summary = nlohmann::json::parse(read_text((out / "summary.json").string()));
     CHECK(summary["engine"] == "box2d");

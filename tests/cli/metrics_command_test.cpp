@@ -53,8 +53,8 @@ TEST_CASE("metrics recomputed from a small-bin run equal those the run wrote, th
           "[cli][metrics]") {
     const fs::path out = scratch / "small-bin";
     fs::remove_all(out);
-    const auto r = run_soilbin("run scenarios/tests/small-bin.toml --quiet --no-pictures --set run.duration_s=0.1 --out " +
-                               out.string());
+    const auto r = run_soilbin(
+        "run scenarios/tests/small-bin.toml --quiet --no-pictures --set run.duration_s=0.1 --out " + out.string());
     REQUIRE(r.exit_code == 0);
     const nlohmann::json written = nlohmann::json::parse(read_text((out / "summary.json").string()));
     REQUIRE(written["metrics"]["failure_zones"][0]["area_m2"].get<double>() > 0.0);  // something to compare
@@ -64,7 +64,8 @@ TEST_CASE("metrics recomputed from a small-bin run equal those the run wrote, th
     CHECK(fabric["final"]["bonds"] == written["bonds_intact"]);
     CHECK(fabric["initial"]["discs"] == written["elements"]);
     REQUIRE(written["bonds_intact"].get<int>() < written["bonds_initial"].get<int>());  // the fabrics differ
-    CHECK(fabric["final"]["coordination_number"].get<double>() < fabric["initial"]["coordination_number"].get<double>());
+    CHECK(fabric["final"]["coordination_number"].get<double>() <
+          fabric["initial"]["coordination_number"].get<double>());
 
     const auto again = run_soilbin("metrics " + out.string());
     REQUIRE(again.exit_code == 0);

@@ -82,9 +82,10 @@ TEST_CASE("a consistent change of Box2D's length unit still agrees", "[compare][
 }
 
 TEST_CASE("soilbin compare exits 1 when the engines differ", "[compare][cli]") {
-    const auto r = testing::run_soilbin("compare scenarios/tests/compare-bin.toml --quiet --set run.duration_s=0.02 "
-                                        "--set-box2d contact.cohesion_N=0 --out " +
-                                        (fs::temp_directory_path() / "soilbin-compare-cli").string());
+    const auto r = testing::run_soilbin(
+        "compare scenarios/tests/compare-bin.toml --quiet --set run.duration_s=0.02 "
+        "--set-box2d contact.cohesion_N=0 --out " +
+        (fs::temp_directory_path() / "soilbin-compare-cli").string());
     CHECK(r.exit_code == 1);
     CHECK_THAT(r.output, Catch::Contains("FAIL"));
 }

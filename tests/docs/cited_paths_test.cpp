@@ -87,4 +87,3 @@ TEST_CASE("the docs speak of the project alone: no issue numbers, sessions or cl
         CHECK_FALSE(diary_found);
     }
 }
-

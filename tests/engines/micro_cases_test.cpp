@@ -78,8 +78,8 @@ TEST_CASE("two bonded discs pulled apart break in tension at the step eq. 1 pred
         // Force on disc 1 along +x is fn: k delta minus the dashpot on the opening speed v,
         // which under Fig. 5 cannot make the compression branch pull (below 2.26 um of overlap).
         const double compression = 9e5 * overlap - eta_n * v, tension = 6.75e5 * overlap - eta_t * v;  // eqs. 2, 3
-        const double fn = overlap > 0 ? (fig5 ? std::max(0.0, compression) : compression)
-                                      : (fig5 ? std::min(0.0, tension) : tension);
+        const double fn =
+            overlap > 0 ? (fig5 ? std::max(0.0, compression) : compression) : (fig5 ? std::min(0.0, tension) : tension);
         REQUIRE(w.discs.fx_N[1] == Approx(fn).epsilon(tol).margin(force_margin_N(name)));
         REQUIRE(w.bonds.intact_count() == 1);
     }
@@ -113,7 +113,7 @@ TEST_CASE("a bonded pair sheared under compression fails at eq. 5, then carries 
     CHECK(w.discs.torque_Nm[0] / r == Approx(en * testing::tan_deg(50.9)).epsilon(tol));  // eq. 9
     for (int k = 0; k < 100; ++k) engine->step();
     CHECK(w.discs.torque_Nm[0] / r == Approx(en * testing::tan_deg(50.9)).epsilon(tol));  // eq. 10 from now on
-    CHECK(w.discs.fx_N[0] == Approx(-en).epsilon(tol));                                    // eq. 2 still pushes
+    CHECK(w.discs.fx_N[0] == Approx(-en).epsilon(tol));                                   // eq. 2 still pushes
 }
 
 TEST_CASE("a bonded pair sheared under tension fails at eq. 6, then carries nothing", "[micro][shear]") {
@@ -133,8 +133,8 @@ TEST_CASE("a bonded pair sheared under tension fails at eq. 6, then carries noth
     CHECK(w.discs.fx_N[1] == Approx(6.75e5 * -1e-5).epsilon(tolerance(name) * 10));  // eq. 3: pulled back
     engine->step();
     CHECK(w.bonds.broken_count(FailureMode::shear_tension) == 1);
-    CHECK(w.discs.fx_N[1] == 0.0);        // eq. 7
-    CHECK(w.discs.torque_Nm[1] == 0.0);   // eq. 8
+    CHECK(w.discs.fx_N[1] == 0.0);       // eq. 7
+    CHECK(w.discs.torque_Nm[1] == 0.0);  // eq. 8
 }
 
 TEST_CASE("an unbonded pair slides at the friction limit of eq. 10", "[micro][friction]") {

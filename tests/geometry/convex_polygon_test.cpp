@@ -21,7 +21,7 @@ TEST_CASE("distance to a convex polygon: faces, corners and inside", "[geometry]
     CHECK(s.n.y == Approx(-0.8));
     s = closest_surface(unit_square, {}, {0.9, 0.5});  // inside, nearest the right face
     CHECK(s.gap_m == Approx(-0.1));
-    CHECK(s.n.x == Approx(-1.0));  // towards the body: the disc is pushed out through +x
+    CHECK(s.n.x == Approx(-1.0));                              // towards the body: the disc is pushed out through +x
     s = closest_surface(unit_square, {2.0, 0.0}, {1.5, 0.5});  // the offset moves the polygon
     CHECK(s.gap_m == Approx(0.5));
 }
@@ -46,7 +46,8 @@ TEST_CASE("walls: signed distances and outward normals", "[geometry]") {
 
 TEST_CASE("a disc touching two pieces of one tool gets one contact, with the deeper piece", "[geometry]") {
     Tool tool;
-    tool.settings.pieces = {ConvexPiece{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, ConvexPiece{{{1, 0}, {2, 0}, {2, 1}, {1, 1}}}};
+    tool.settings.pieces = {ConvexPiece{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}},
+                            ConvexPiece{{{1, 0}, {2, 0}, {2, 1}, {1, 1}}}};
     // Centre below the shared edge x = 1, slightly on the second piece's side.
     const auto s = tool_surface(tool, {1.01, -0.002}, 0.004);
     REQUIRE(s.has_value());

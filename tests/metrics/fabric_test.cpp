@@ -16,7 +16,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTight = 1e-12;  // rounding in sums of a few hundred unit vectors
 
-Vec2 at_deg(double deg, double length = 1.0) { return {length * std::cos(deg * kPi / 180.0), length * std::sin(deg * kPi / 180.0)}; }
+Vec2 at_deg(double deg, double length = 1.0) {
+    return {length * std::cos(deg * kPi / 180.0), length * std::sin(deg * kPi / 180.0)};
+}
 
 struct Bed {
     std::vector<Vec2> centre_m;
@@ -103,8 +105,7 @@ TEST_CASE("a triangular lattice has |psi6| = 1, every bond near 0/60/120 degrees
     CHECK_FALSE(f.principal_direction_deg.has_value());  // isotropic: no direction
 }
 
-TEST_CASE("turning the lattice by 30 degrees keeps |psi6| = 1 and moves every bond off 0/60/120",
-          "[metrics][fabric]") {
+TEST_CASE("turning the lattice by 30 degrees keeps |psi6| = 1 and moves every bond off 0/60/120", "[metrics][fabric]") {
     const Bed bed = triangular_hexagon(2, 30.0);
     const Fabric f = fabric(bed.centre_m, bed.bonds);
     // Bonds at 30, 90, 150: each exp(6 i theta) = exp(i 180) = -1, |psi6| = 1 still.
@@ -164,8 +165,8 @@ TEST_CASE("bonds at known angles give the hand-computed tensor, anisotropy and d
         CHECK(*f.anisotropy == Approx(2.0 / 3.0).margin(kTight));
         CHECK(*f.principal_direction_deg == Approx(45.0).margin(1e-9));
         CHECK(*f.fraction_near_lattice == Approx(1.0 / 3.0).margin(kTight));  // only the 0
-        CHECK(*f.coordination_number == Approx(1.0).margin(kTight));         // 3 bonds, 6 discs
-        CHECK_FALSE(f.mean_abs_psi6.has_value());                            // no disc has 2 bonds
+        CHECK(*f.coordination_number == Approx(1.0).margin(kTight));          // 3 bonds, 6 discs
+        CHECK_FALSE(f.mean_abs_psi6.has_value());                             // no disc has 2 bonds
         CHECK(f.psi6_discs == 0);
     }
     SECTION("30 and 150 degrees") {

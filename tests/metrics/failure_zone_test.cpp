@@ -27,7 +27,8 @@ TEST_CASE("the zone of a tool is the block of broken cells around it, not a deta
     REQUIRE(grid.cell_m == Approx(0.01));
     REQUIRE(grid.origin_m.y == Approx(0.0));
     const BondCounts counts = count_bonds(grid, in.initial, in.bonds);
-    const FailureZone zone = failure_zone(grid, failed_cells(counts), cells_touching(grid, in.tools[0].pieces_m), counts);
+    const FailureZone zone =
+        failure_zone(grid, failed_cells(counts), cells_touching(grid, in.tools[0].pieces_m), counts);
     CHECK(zone.cells.size() == 40);
     CHECK(zone.area_m2 == Approx(0.004));  // 40 cells of 1 cm^2, exact
     CHECK(zone.broken_fraction() == Approx(1.0));

@@ -24,7 +24,8 @@ TEST_CASE("metrics recomputed from the saved files match those of the final Worl
     // from the shank's tip at (-0.05, -0.08); the discs over the V rise 5 mm.
     World w;
     for (int j = 0; j < 30; ++j)
-        for (int i = 0; i < 75; ++i) w.discs.add({-0.15 + 0.0025 + 0.004 * i, -0.12 + 0.0025 + 0.004 * j}, 0.0025, 0.03, 0);
+        for (int i = 0; i < 75; ++i)
+            w.discs.add({-0.15 + 0.0025 + 0.004 * i, -0.12 + 0.0025 + 0.004 * j}, 0.0025, 0.03, 0);
     const pictures::DiscPositions initial = metrics::disc_positions(w.discs);
     for (int j = 0; j < 30; ++j)
         for (int i = 0; i < 75; ++i) {
@@ -35,7 +36,8 @@ TEST_CASE("metrics recomputed from the saved files match those of the final Worl
     for (std::size_t b = 0; b < w.bonds.size(); ++b) {
         const auto k = static_cast<std::int32_t>(b);
         const Vec2 p = 0.5 * (initial.centre_m[w.bonds.first(k)] + initial.centre_m[w.bonds.second(k)]);
-        if (p.y > -0.08 && std::abs(p.x + 0.05) < 0.01 + (p.y + 0.08)) w.bonds.record_failure(k, bonds::FailureMode::tensile, 0.1);
+        if (p.y > -0.08 && std::abs(p.x + 0.05) < 0.01 + (p.y + 0.08))
+            w.bonds.record_failure(k, bonds::FailureMode::tensile, 0.1);
     }
     for (std::size_t k = 0; k < w.discs.size(); ++k)
         if (std::abs(w.discs.x_m[k] + 0.05) < 0.05) w.discs.y_m[k] += 0.005;
@@ -59,14 +61,16 @@ TEST_CASE("metrics recomputed from the saved files match those of the final Worl
     const nlohmann::json live = metrics::failure_metrics(metrics::metrics_input(s, initial, w));
     const nlohmann::json saved = metrics::failure_metrics(metrics::metrics_input(dir));
     REQUIRE(live["failure_zones"][0]["area_m2"].get<double>() > 0.0);
-    CHECK(saved["failure_zones"][0]["area_m2"].get<double>() == Approx(live["failure_zones"][0]["area_m2"].get<double>()));
+    CHECK(saved["failure_zones"][0]["area_m2"].get<double>() ==
+          Approx(live["failure_zones"][0]["area_m2"].get<double>()));
     CHECK(saved["failure_plane_angle_deg"][0]["angle_deg"].get<double>() ==
           Approx(live["failure_plane_angle_deg"][0]["angle_deg"].get<double>()));
     CHECK(live["failure_plane_angle_deg"][0]["angle_deg"].get<double>() == Approx(45.0).margin(1.5));
     CHECK(saved["surface_heave_m"][0]["max_m"].get<double>() == Approx(0.005));
     CHECK(saved["loosening"][0]["porosity_final"].get<double>() ==
           Approx(live["loosening"][0]["porosity_final"].get<double>()));
-    CHECK(saved["undisturbed_broken_fraction"].get<double>() == Approx(live["undisturbed_broken_fraction"].get<double>()));
+    CHECK(saved["undisturbed_broken_fraction"].get<double>() ==
+          Approx(live["undisturbed_broken_fraction"].get<double>()));
     CHECK(saved["tools"][0]["work_J"].get<double>() == 2.0);
     CHECK(saved["tools"][0]["mean_power_W"] == live["tools"][0]["mean_power_W"]);
     fs::remove_all(dir);

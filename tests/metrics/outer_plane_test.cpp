@@ -21,7 +21,8 @@ double cot_deg(double deg) { return 1.0 / std::tan(deg * std::numbers::pi / 180.
 // Counter-clockwise, whichever order the vertices came in.
 std::vector<Vec2> ccw(std::vector<Vec2> v) {
     double area2 = 0.0;
-    for (std::size_t k = 0; k < v.size(); ++k) area2 += v[k].x * v[(k + 1) % v.size()].y - v[(k + 1) % v.size()].x * v[k].y;
+    for (std::size_t k = 0; k < v.size(); ++k)
+        area2 += v[k].x * v[(k + 1) % v.size()].y - v[(k + 1) % v.size()].x * v[k].y;
     if (area2 < 0.0) std::reverse(v.begin(), v.end());
     return v;
 }
@@ -49,7 +50,8 @@ void break_wedge(MetricsInput& in, double face_deg, double crack_deg, double sid
 
 }  // namespace
 
-TEST_CASE("a tool leaning at 30 degrees and a crack at 45: the outer plane is the crack's 45", "[metrics][plane][outer]") {
+TEST_CASE("a tool leaning at 30 degrees and a crack at 45: the outer plane is the crack's 45",
+          "[metrics][plane][outer]") {
     MetricsInput in = test::lattice_bed();
     in.tools = {leaning_tool(30.0)};
     break_wedge(in, 30.0, 45.0);
@@ -105,7 +107,8 @@ TEST_CASE("mirrored, a tool leaning over the right reads its crack on the left",
     CHECK(plane["outer_widening_per_rise"].get<double>() == Approx(1.0).margin(0.05));
 }
 
-TEST_CASE("a curved shank: the plane is the 70 degree crack, not the arc of the shank's face", "[metrics][plane][outer]") {
+TEST_CASE("a curved shank: the plane is the 70 degree crack, not the arc of the shank's face",
+          "[metrics][plane][outer]") {
     MetricsInput in = test::lattice_bed();
     // A quarter ring (radius 0.10 m, 1 cm thick) about (0, 0.20) from its tip
     // at (0, 0.10) round to the surface at x = -0.10, concave side up and right,

@@ -15,9 +15,12 @@ TEST_CASE("the heave is the rise of the surface over the zone's columns only", "
     test::break_where(in, [](Vec2 p) { return p.x > -0.02 && p.x < 0.02 && p.y > 0.10; });  // columns x in [-2, 2) cm
     // Every disc over the zone rises 1 cm, those in [1, 2) cm 2 cm; those outside the zone 3 cm.
     for (Vec2& c : in.final.centre_m) {
-        if (c.x > -0.02 && c.x < 0.01) c.y += 0.01;
-        else if (c.x > 0.01 && c.x < 0.02) c.y += 0.02;
-        else c.y += 0.03;
+        if (c.x > -0.02 && c.x < 0.01)
+            c.y += 0.01;
+        else if (c.x > 0.01 && c.x < 0.02)
+            c.y += 0.02;
+        else
+            c.y += 0.03;
     }
     const nlohmann::json m = failure_metrics(in);
     const auto& h = m["surface_heave_m"][0];

@@ -13,9 +13,8 @@ TEST_CASE("bonds broken away from every tool count as undisturbed-soil damage", 
     in.tools[1].name = "right";
     // Each shank's zone: the 4 x 10 cells around it. Far from both: every bond in
     // the 2 x 2 cells x in [0, 2) cm, y in [5, 7) cm.
-    const int in_zones = test::break_where(in, [](Vec2 p) {
-        return p.y > 0.10 && ((p.x > -0.12 && p.x < -0.08) || (p.x > 0.08 && p.x < 0.12));
-    });
+    const int in_zones = test::break_where(
+        in, [](Vec2 p) { return p.y > 0.10 && ((p.x > -0.12 && p.x < -0.08) || (p.x > 0.08 && p.x < 0.12)); });
     const int far = test::break_where(in, [](Vec2 p) { return p.x > 0.0 && p.x < 0.02 && p.y > 0.05 && p.y < 0.07; });
     int zone_bonds = 0;
     for (const auto& b : in.bonds) {

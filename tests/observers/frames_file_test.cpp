@@ -2,11 +2,11 @@
 // bytes hold what the world held, read back independently of the writer.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -79,7 +79,7 @@ TEST_CASE("a frame packs tool offsets, quantised positions and bond states in th
     // Frame 1 is taken at step 125 (t = 0.005 s).
     CHECK(read_at<float>(b, 24 + 4) == Approx(-1e-4 * 125));
     CHECK(read_at<std::int16_t>(b, 24 + 8 + 8) == std::lround(-0.31234 / 5e-5 + 125 * 0.2));
-    CHECK(read_at<std::int16_t>(b, 24 + 8 + 0) == 2000);  // 0.10 m
+    CHECK(read_at<std::int16_t>(b, 24 + 8 + 0) == 2000);   // 0.10 m
     CHECK(read_at<std::int16_t>(b, 24 + 8 + 2) == -4000);  // -0.20 m
     CHECK(b[24 + 20] == 0);
     CHECK(b[24 + 21] == 3);  // failed at step 100: shear under tension
@@ -90,9 +90,10 @@ TEST_CASE("a run writes frames.bin and frames.json, its last frame's bonds are b
     // Unique per process: ctest runs tests in parallel, and other build trees may too.
     const fs::path out = fs::temp_directory_path() / ("soilbin-frames-test-" + std::to_string(::getpid()));
     fs::remove_all(out);
-    const auto r = testing::run_soilbin("run scenarios/tests/small-bin.toml --quiet --no-pictures "
-                                        "--set run.duration_s=0.05 --set run.frames_every_s=0.01 --out " +
-                                        out.string());
+    const auto r = testing::run_soilbin(
+        "run scenarios/tests/small-bin.toml --quiet --no-pictures "
+        "--set run.duration_s=0.05 --set run.frames_every_s=0.01 --out " +
+        out.string());
     REQUIRE(r.exit_code == 0);
     const auto header = nlohmann::json::parse(testing::read_text((out / "frames.json").string()));
     const std::string bytes = testing::read_text((out / "frames.bin").string());
@@ -107,7 +108,8 @@ TEST_CASE("a run writes frames.bin and frames.json, its last frame's bonds are b
     REQUIRE(header["bond_count"] == bonds.size());
     REQUIRE(header["disc_count"] == final_discs.size());
     const std::size_t last = (frames - 1) * frame_bytes;
-    const std::size_t bond_at = header["binary"]["bond_states"]["offset"], pos_at = header["binary"]["positions"]["offset"];
+    const std::size_t bond_at = header["binary"]["bond_states"]["offset"],
+                      pos_at = header["binary"]["positions"]["offset"];
     std::size_t broken = 0;
     for (std::size_t k = 0; k < bonds.size(); ++k) {
         CHECK(static_cast<int>(bytes[last + bond_at + k]) == static_cast<int>(bonds[k].mode));

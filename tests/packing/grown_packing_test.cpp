@@ -55,8 +55,7 @@ TEST_CASE("the seed picks a grown bed's start, the same seed the same one", "[pa
     CHECK(grown_start(s).x_m != a.x_m);
 }
 
-TEST_CASE("growth brings every disc to its full radius and inertia, at rest and inside the bin",
-          "[packing][grown]") {
+TEST_CASE("growth brings every disc to its full radius and inertia, at rest and inside the bin", "[packing][grown]") {
     Scenario s = grown_scenario();
     s.packing.grow_s = 0.02;
     World w;
@@ -74,9 +73,9 @@ TEST_CASE("growth brings every disc to its full radius and inertia, at rest and 
         CHECK(std::fabs(w.discs.x_m[k]) < 0.1);
         CHECK(w.discs.y_m[k] > -0.1);
         for (std::size_t j = k + 1; j < w.discs.size(); ++j)
-            worst_overlap_m = std::max(worst_overlap_m, w.discs.r_m[k] + w.discs.r_m[j] -
-                                                            std::hypot(w.discs.x_m[j] - w.discs.x_m[k],
-                                                                       w.discs.y_m[j] - w.discs.y_m[k]));
+            worst_overlap_m = std::max(
+                worst_overlap_m, w.discs.r_m[k] + w.discs.r_m[j] -
+                                     std::hypot(w.discs.x_m[j] - w.discs.x_m[k], w.discs.y_m[j] - w.discs.y_m[k]));
     }
     // The last stage adds 2% of a diameter (0.14 mm) to every contact; what is
     // left after its steps is a small part of that.

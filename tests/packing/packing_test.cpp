@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "geometry/rigid_surfaces.hpp"
 #include "packing/packing.hpp"
 #include "simulation/prepare_packing.hpp"
-#include "geometry/rigid_surfaces.hpp"
 #include "support/paper_soil.hpp"
 
 using namespace soilbin;

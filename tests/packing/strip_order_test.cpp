@@ -27,15 +27,14 @@ namespace {
 // The paper's bin, filled with the paper scenarios' mix.
 Scenario paper_bin_lattice() { return testing::lattice_scenario(1.60, 0.40, 0.40, {0.05, 0.95}); }
 
-using DiscValues = std::tuple<double, double, double, double, double, double, double, double, double, double,
-                              double, double, int, int>;
+using DiscValues = std::tuple<double, double, double, double, double, double, double, double, double, double, double,
+                              double, int, int>;
 
 std::vector<DiscValues> values_of(const Discs& d) {
     std::vector<DiscValues> v;
     for (std::size_t k = 0; k < d.size(); ++k)
-        v.emplace_back(d.x_m[k], d.y_m[k], d.vx_m_per_s[k], d.vy_m_per_s[k], d.w_rad_per_s[k], d.angle_rad[k],
-                       d.r_m[k], d.m_kg[k], d.inertia_kgm2[k], d.fx_N[k], d.fy_N[k], d.torque_Nm[k], d.type[k],
-                       d.prescribed[k]);
+        v.emplace_back(d.x_m[k], d.y_m[k], d.vx_m_per_s[k], d.vy_m_per_s[k], d.w_rad_per_s[k], d.angle_rad[k], d.r_m[k],
+                       d.m_kg[k], d.inertia_kgm2[k], d.fx_N[k], d.fy_N[k], d.torque_Nm[k], d.type[k], d.prescribed[k]);
     return v;
 }
 
@@ -48,8 +47,7 @@ std::size_t largest_span(const Discs& d) {
 
 }  // namespace
 
-TEST_CASE("strip order moves each disc's numbers together: strips left to right, each from the floor up",
-          "[packing]") {
+TEST_CASE("strip order moves each disc's numbers together: strips left to right, each from the floor up", "[packing]") {
     Scenario s = paper_bin_lattice();
     s.bin.width_m = 0.30;
     Discs d = lattice_packing(s);
@@ -81,9 +79,10 @@ TEST_CASE("strip order moves each disc's numbers together: strips left to right,
     }
 }
 
-TEST_CASE("numbered strip by strip, the paper bin's neighbours are within a strip's count of discs, whatever "
-          "the order before",
-          "[packing]") {
+TEST_CASE(
+    "numbered strip by strip, the paper bin's neighbours are within a strip's count of discs, whatever "
+    "the order before",
+    "[packing]") {
     Discs d = lattice_packing(paper_bin_lattice());
     REQUIRE(d.size() > 10000);
     std::vector<std::size_t> order(d.size());

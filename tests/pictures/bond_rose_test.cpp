@@ -43,7 +43,8 @@ struct HandMade {
 std::array<int, 3> rgb(cairo_surface_t* surface, double x, double y) {
     const unsigned char* data = cairo_image_surface_get_data(surface);
     const int stride = cairo_image_surface_get_stride(surface);
-    const auto p = *reinterpret_cast<const std::uint32_t*>(data + static_cast<int>(y) * stride + 4 * static_cast<int>(x));
+    const auto p =
+        *reinterpret_cast<const std::uint32_t*>(data + static_cast<int>(y) * stride + 4 * static_cast<int>(x));
     return {static_cast<int>((p >> 16) & 255), static_cast<int>((p >> 8) & 255), static_cast<int>(p & 255)};
 }
 bool white(const std::array<int, 3>& c) { return c[0] > 245 && c[1] > 245 && c[2] > 245; }
@@ -54,8 +55,7 @@ TEST_CASE("directions fall in 5-degree bins centred on 0, 5, ..., 175, taken mod
     // Bin k holds [5k - 2.5, 5k + 2.5). 0, 2.4 and 179.9 (-0.1) in bin 0;
     // 2.5 opens bin 1; 60 is mid bin 12; 92.4 is in [87.5, 92.5), bin 18;
     // 177.4 in bin 35; 180 is 0 again; -2.6 is 177.4, bin 35; 370 is 10, bin 2.
-    const std::vector<std::size_t> counts =
-        rose_counts({0.0, 2.4, 179.9, 2.5, 60.0, 92.4, 177.4, 180.0, -2.6, 370.0});
+    const std::vector<std::size_t> counts = rose_counts({0.0, 2.4, 179.9, 2.5, 60.0, 92.4, 177.4, 180.0, -2.6, 370.0});
     REQUIRE(counts.size() == 36);
     std::vector<std::size_t> expected(36, 0);
     expected[0] = 4, expected[1] = 1, expected[2] = 1, expected[12] = 1, expected[18] = 1, expected[35] = 2;
@@ -69,9 +69,9 @@ TEST_CASE("the roses count all the bonds and the broken ones by mode, at their d
     using bonds::FailureMode;
     HandMade bed;
     for (int k = 0; k < 3; ++k) bed.add(2.0, FailureMode::none);  // bin 0, [-2.5, 2.5)
-    bed.add(62.0, FailureMode::tensile);                           // bin 12, [57.5, 62.5)
-    bed.add(-57.0, FailureMode::tensile);                          // 123 degrees: bin 25, [122.5, 127.5)
-    bed.add(122.0, FailureMode::shear_compression);                // bin 24
+    bed.add(62.0, FailureMode::tensile);                          // bin 12, [57.5, 62.5)
+    bed.add(-57.0, FailureMode::tensile);                         // 123 degrees: bin 25, [122.5, 127.5)
+    bed.add(122.0, FailureMode::shear_compression);               // bin 24
     const std::vector<Rose> roses = bond_roses(bed.initial, bed.bonds);
     REQUIRE(roses.size() == 4);
     CHECK(roses[0].total == 6);
@@ -88,8 +88,7 @@ TEST_CASE("the roses count all the bonds and the broken ones by mode, at their d
     CHECK(roses[3].total == 0);
 }
 
-TEST_CASE("a rose draws each bin's wedge at its angle and at the opposite one, nothing elsewhere",
-          "[pictures][rose]") {
+TEST_CASE("a rose draws each bin's wedge at its angle and at the opposite one, nothing elsewhere", "[pictures][rose]") {
     // 3 bonds at 45 degrees and 1 at 135: the 45 wedge reaches the full
     // radius, the 135 one a third of it.
     Rose rose;
@@ -121,9 +120,9 @@ TEST_CASE("a rose draws each bin's wedge at its angle and at the opposite one, n
     CHECK_FALSE(white(at(136.0, 0.2)));  // the short wedge, near the centre
     CHECK(white(at(136.0, 0.45)));       // beyond its third of the radius
     CHECK(white(at(316.0, 0.45)));
-    CHECK(white(at(50.0, 0.9)));         // the neighbouring bins are empty
+    CHECK(white(at(50.0, 0.9)));  // the neighbouring bins are empty
     CHECK(white(at(40.0, 0.9)));
-    CHECK(white(at(-46.0, 0.9)));        // a mirrored y would put the wedge here
+    CHECK(white(at(-46.0, 0.9)));  // a mirrored y would put the wedge here
     cairo_destroy(cr);
     cairo_surface_destroy(surface);
 }
@@ -143,9 +142,11 @@ TEST_CASE("bond_rose.png holds one rose per set side by side", "[pictures][rose]
     // The shear-tension rose, the fourth panel: its one bond's wedge at 92
     // degrees (the bin of 90, [87.5, 92.5)), full length; the tensile rose,
     // the second, is empty there.
-    const RoseFrame fourth = rose_frame({3 * 640.0, 70.0, 640.0, 780.0}), second = rose_frame({640.0, 70.0, 640.0, 780.0});
+    const RoseFrame fourth = rose_frame({3 * 640.0, 70.0, 640.0, 780.0}),
+                    second = rose_frame({640.0, 70.0, 640.0, 780.0});
     auto at = [&](const RoseFrame& f, double deg) {
-        return rgb(png, f.cx + 0.8 * f.radius * std::cos(deg * kPi / 180.0), f.cy - 0.8 * f.radius * std::sin(deg * kPi / 180.0));
+        return rgb(png, f.cx + 0.8 * f.radius * std::cos(deg * kPi / 180.0),
+                   f.cy - 0.8 * f.radius * std::sin(deg * kPi / 180.0));
     };
     CHECK_FALSE(white(at(fourth, 91.5)));
     CHECK_FALSE(white(at(fourth, 271.5)));

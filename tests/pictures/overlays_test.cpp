@@ -44,7 +44,7 @@ struct Picture {
         const auto* data = cairo_image_surface_get_data(surface);
         const int stride = cairo_image_surface_get_stride(surface);
         const auto p = *reinterpret_cast<const std::uint32_t*>(data + static_cast<int>(px.y) * stride +
-                                                              4 * static_cast<int>(px.x));
+                                                               4 * static_cast<int>(px.x));
         return {static_cast<int>((p >> 16) & 255), static_cast<int>((p >> 8) & 255), static_cast<int>(p & 255)};
     }
     PixelMap map;
@@ -145,6 +145,6 @@ TEST_CASE("a failure zone is outlined along its cell edges and its plane drawn f
     // The middle of the zone's bottom edge (y = -0.04) and of its right edge (x = -0.01).
     CHECK(near_colour(picture.rgb({-0.025, -0.04}), zone_colour(0)));
     CHECK(near_colour(picture.rgb({-0.01, -0.025}), zone_colour(0)));
-    CHECK(near_colour(picture.rgb({0.03, -0.02}), zone_colour(0)));  // on the plane, halfway up
+    CHECK(near_colour(picture.rgb({0.03, -0.02}), zone_colour(0)));             // on the plane, halfway up
     CHECK(picture.rgb({-0.025, -0.025}) == std::array<int, 3>{255, 255, 255});  // inside: left clear
 }

@@ -13,11 +13,11 @@ TEST_CASE("the bin's walls map to the picture's edges and y = 0 to its row", "[p
     const PixelMap map = bin_pixel_map(1.6, 2000, 0, 0.1, -0.4);
     CHECK(map.px_per_m == Approx(1250.0));
     CHECK(map.width_px == 2000);
-    CHECK(map.height_px == 625);                             // 0.5 m at 1250 px/m
+    CHECK(map.height_px == 625);  // 0.5 m at 1250 px/m
     CHECK(map.to_px({-0.8, 0.0}).x == Approx(0.0).margin(1e-9));
     CHECK(map.to_px({0.8, 0.0}).x == Approx(2000.0));
-    CHECK(map.to_px({0.0, 0.0}).y == Approx(125.0));         // 0.1 m below the top
-    CHECK(map.to_px({0.0, -0.4}).y == Approx(625.0));        // the floor on the last row
+    CHECK(map.to_px({0.0, 0.0}).y == Approx(125.0));            // 0.1 m below the top
+    CHECK(map.to_px({0.0, -0.4}).y == Approx(625.0));           // the floor on the last row
     CHECK(map.to_px({0.0, 0.05}).y < map.to_px({0.0, 0.0}).y);  // up in the world is up in the picture
 }
 

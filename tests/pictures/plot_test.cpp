@@ -64,8 +64,10 @@ TEST_CASE("a series is drawn at the pixels its values map to", "[pictures][plot]
         // The frame's top is the first dark row (the plot has no title), its
         // bottom the first dark row below the line (the tick labels come later).
         if (r < 100 && g < 100 && b < 100) {
-            if (frame_top < 0) frame_top = row;
-            else if (first_red >= 0 && frame_bottom < 0) frame_bottom = row;
+            if (frame_top < 0)
+                frame_top = row;
+            else if (first_red >= 0 && frame_bottom < 0)
+                frame_bottom = row;
         }
     }
     INFO("red " << first_red << ".." << last_red << ", frame " << frame_top << ".." << frame_bottom);

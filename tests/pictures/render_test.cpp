@@ -66,7 +66,8 @@ std::string particles(Vec2 c_offset) {
     const Vec2 c = kC + c_offset;
     int id = 0;
     for (const Vec2 p : {kA, kB, c})
-        text += std::to_string(id++) + ",0," + std::to_string(p.x) + "," + std::to_string(p.y) + ",0.004,0.0302,0,0,0,0\n";
+        text +=
+            std::to_string(id++) + ",0," + std::to_string(p.x) + "," + std::to_string(p.y) + ",0.004,0.0302,0,0,0,0\n";
     return text;
 }
 
@@ -82,14 +83,15 @@ fs::path hand_made_results(const std::string& label) {
     write(dir / "snapshots" / "index.json", R"({"snapshots": [
         {"time_s": 0.005, "file": "particles_00005ms.csv", "tools": [{"name": "blade", "offset_m": [0, 0]}]},
         {"time_s": 0.02, "file": "particles_00020ms.csv", "tools": [{"name": "blade", "offset_m": [0, 0]}]}]})");
-    write(dir / "bonds_final.csv", "bond,i,j,state,failure_mode,failure_time_s\n"
-                                   "0,0,1,intact,none,\n"
-                                   "1,1,2,broken,tensile,0.01\n");
+    write(dir / "bonds_final.csv",
+          "bond,i,j,state,failure_mode,failure_time_s\n"
+          "0,0,1,intact,none,\n"
+          "1,1,2,broken,tensile,0.01\n");
     const std::string tools = ",blade_fx_N,blade_fy_N,blade_moment_Nm,blade_offset_y_m\n";
     write(dir / "timeseries.csv",
           "time_s,bonds_intact,broken_tensile,broken_shear_compression,broken_shear_tension,touching_pairs,"
-          "tool_contacts,kinetic_energy_J" + tools +
-              "0,2,0,0,0,1,0,0,0,0,0,0\n0.01,1,1,0,0,1,0,0.002,1,-2,0,0\n0.02,1,1,0,0,1,0,0.001,0.5,-1,0,0\n");
+          "tool_contacts,kinetic_energy_J" +
+              tools + "0,2,0,0,0,1,0,0,0,0,0,0\n0.01,1,1,0,0,1,0,0.002,1,-2,0,0\n0.02,1,1,0,0,1,0,0.001,0.5,-1,0,0\n");
     write(dir / "summary.json", R"({"simulated_time_s": 0.02})");
     return dir;
 }
@@ -125,7 +127,8 @@ int darkest_along(const Png& png, const PixelMap& map, Vec2 a, Vec2 b) {
 }
 int lightest_along(const Png& png, const PixelMap& map, Vec2 a, Vec2 b) {
     int lightest = 0;
-    for (double f = 0.3; f <= 0.7; f += 0.05) lightest = std::max(lightest, png.darkest_near(map.to_px(a + f * (b - a))));
+    for (double f = 0.3; f <= 0.7; f += 0.05)
+        lightest = std::max(lightest, png.darkest_near(map.to_px(a + f * (b - a))));
     return lightest;
 }
 
@@ -193,14 +196,14 @@ TEST_CASE("colouring by displacement tints the moved disc at the top of the scal
         const auto* data = cairo_image_surface_get_data(after.surface);
         const int stride = cairo_image_surface_get_stride(after.surface);
         const auto p = *reinterpret_cast<const std::uint32_t*>(data + static_cast<int>(px.y) * stride +
-                                                              4 * static_cast<int>(px.x));
+                                                               4 * static_cast<int>(px.x));
         return std::array<int, 3>{static_cast<int>((p >> 16) & 255), static_cast<int>((p >> 8) & 255),
                                   static_cast<int>(p & 255)};
     };
-    const auto moved = rgb(kC + Vec2{0.001, 0.0});      // its centre: no bond drawn there any more
-    const auto still = rgb(kA + Vec2{0.0, 0.003});      // inside the disc, off its bond
-    CHECK(moved[2] < moved[1] - 60);                    // yellow: the top of viridis
-    CHECK(still[1] < still[0]);                         // purple: its foot
+    const auto moved = rgb(kC + Vec2{0.001, 0.0});  // its centre: no bond drawn there any more
+    const auto still = rgb(kA + Vec2{0.0, 0.003});  // inside the disc, off its bond
+    CHECK(moved[2] < moved[1] - 60);                // yellow: the top of viridis
+    CHECK(still[1] < still[0]);                     // purple: its foot
     CHECK(still[1] < still[2]);
 }
 
@@ -236,8 +239,8 @@ TEST_CASE("a montage stacks the final pictures of several runs at half size, eac
     const fs::path one = hand_made_results("5"), two = scratch / "hand-made-copy";
     fs::remove_all(two);
     fs::copy(one, two, fs::copy_options::recursive);
-    const fs::path written = write_montage(scratch / "montage", ImageFormat::png, {{one, "d_c = 0.005"}, {two, ""}},
-                                           RenderOptions{});
+    const fs::path written =
+        write_montage(scratch / "montage", ImageFormat::png, {{one, "d_c = 0.005"}, {two, ""}}, RenderOptions{});
     CHECK(written == scratch / "montage.png");
     BinSettings bin;
     bin.width_m = 0.10;
@@ -266,19 +269,22 @@ TEST_CASE("a results folder that lacks a file is refused with its name", "[pictu
 TEST_CASE("a run saves its snapshots and pictures, and soilbin render re-creates them", "[pictures][render][cli]") {
     const fs::path out = scratch / "small-bin";
     fs::remove_all(out);
-    const auto r = run_soilbin("run scenarios/tests/small-bin.toml --quiet --set run.duration_s=0.02 --out " +
-                               out.string());
+    const auto r =
+        run_soilbin("run scenarios/tests/small-bin.toml --quiet --set run.duration_s=0.02 --out " + out.string());
     REQUIRE(r.exit_code == 0);
     // The default snapshots of a 0.02 s run: its start and its end (the shank moves on past it).
     CHECK(read_text((out / "snapshots" / "particles_00000ms.csv").string()) ==
           read_text((out / "particles_initial.csv").string()));
     CHECK(read_text((out / "snapshots" / "particles_00020ms.csv").string()) ==
           read_text((out / "particles_final.csv").string()));
-    const std::vector<fs::path> pictures{out / "pictures" / "final.png", out / "pictures" / "strip.png",
+    const std::vector<fs::path> pictures{out / "pictures" / "final.png",
+                                         out / "pictures" / "strip.png",
                                          out / "pictures" / "snapshot_00000ms.png",
                                          out / "pictures" / "snapshot_00020ms.png",
-                                         out / "plots" / "bonds_broken.png", out / "plots" / "tool_forces.png",
-                                         out / "plots" / "kinetic_energy.png", out / "plots" / "surface_profile.png",
+                                         out / "plots" / "bonds_broken.png",
+                                         out / "plots" / "tool_forces.png",
+                                         out / "plots" / "kinetic_energy.png",
+                                         out / "plots" / "surface_profile.png",
                                          out / "plots" / "bond_rose.png"};
     for (const fs::path& p : pictures) CHECK(fs::exists(p));
     for (const char* folder : {"pictures", "plots", "snapshots"})

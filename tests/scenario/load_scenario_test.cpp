@@ -341,8 +341,9 @@ TEST_CASE("given snapshot times are kept, and must be increasing and within the 
     CHECK(load_scenario_from_string(none, kInline).run.snapshots_s.empty());
 
     const std::string late = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nsnapshots_s = [0.1, 0.7]");
-    message_with(errors_of(late), {at_line(late, "snapshots_s"), "run.snapshots_s[1] = 0.7 must be in [0, "
-                                                                  "run.duration_s = 0.5]"});
+    message_with(errors_of(late), {at_line(late, "snapshots_s"),
+                                   "run.snapshots_s[1] = 0.7 must be in [0, "
+                                   "run.duration_s = 0.5]"});
     const std::string back = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nsnapshots_s = [0.3, 0.2]");
     message_with(errors_of(back), {"run.snapshots_s[1] = 0.2 must be at least 1 ms after run.snapshots_s[0] = 0.3"});
     const std::string same_ms = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nsnapshots_s = [0.3, 0.3004]");
@@ -899,7 +900,7 @@ TEST_CASE("frames are off by default, and their interval must be 0 or at least a
     const std::string negative = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nframes_every_s = -0.01");
     message_with(errors_of(negative), {at_line(negative, "frames_every_s"), "run.frames_every_s = -0.01 must be >= 0"});
     const std::string too_fine = with(kBase, "dt_s = 4.0e-5", "dt_s = 4.0e-5\nframes_every_s = 1e-5");
-    message_with(errors_of(too_fine),
-                 {at_line(too_fine, "frames_every_s"), "run.frames_every_s = 1e-5 must be 0 (no frames) or at least "
-                                                       "run.dt_s = 4e-5"});
+    message_with(errors_of(too_fine), {at_line(too_fine, "frames_every_s"),
+                                       "run.frames_every_s = 1e-5 must be 0 (no frames) or at least "
+                                       "run.dt_s = 4e-5"});
 }

@@ -94,9 +94,8 @@ TEST_CASE("two curved shanks crack the bed above their tips and leave the rest i
     const BondMap map(out);
     // Above each shank: between its tip (|x| = 0.40 m) and where it meets the
     // surface (|x| = 0.70 m), from the working depth up.
-    const double above_tips = map.broken_fraction([](Vec2 p) {
-        return std::fabs(p.x) > 0.42 && std::fabs(p.x) < 0.68 && p.y > -0.28;
-    });
+    const double above_tips =
+        map.broken_fraction([](Vec2 p) { return std::fabs(p.x) > 0.42 && std::fabs(p.x) < 0.68 && p.y > -0.28; });
     // Far from the tools: the middle of the bin, and below the working depth.
     const double middle = map.broken_fraction([](Vec2 p) { return std::fabs(p.x) < 0.15; });
     const double deep = map.broken_fraction([](Vec2 p) { return p.y < -0.34; });
@@ -122,10 +121,10 @@ TEST_CASE("the paper's bed at rest: with the shanks held still for 0.3 s no bond
     // rings. (Bonds whose springs start from zero take the contacts' load up
     // afresh, and the bed's kinetic energy rises to 0.005-0.03 J.)
     const fs::path out = fs::temp_directory_path() / "soilbin-paper-at-rest";
-    const auto s = run_paper("two-curved-shanks",
-                             {"run.duration_s=0.3", "run.frames_every_s=0", "tools[0].motion.kind=static",
-                              "tools[1].motion.kind=static"},
-                             out);
+    const auto s = run_paper(
+        "two-curved-shanks",
+        {"run.duration_s=0.3", "run.frames_every_s=0", "tools[0].motion.kind=static", "tools[1].motion.kind=static"},
+        out);
     CHECK(s["bonds_initial"].get<int>() > 15000);
     CHECK(s["bonds_intact"] == s["bonds_initial"]);
     io::CSVReader<2> series((out / "timeseries.csv").string());

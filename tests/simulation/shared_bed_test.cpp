@@ -18,11 +18,11 @@ TEST_CASE("runs that differ only after bonding share a bed key, the others do no
     const std::string base = bed_key(small_bin, {});
     CHECK(base.size() == 16);
     for (const char* after : {"contact.dc=0.05", "contact.cohesion_N=30", "contact.kt_N_per_m=5e5",
-                                     "run.duration_s=0.05", "run.frames_every_s=0.01", "name=\"other\""})
+                              "run.duration_s=0.05", "run.frames_every_s=0.01", "name=\"other\""})
         CHECK(bed_key(small_bin, {std::string(after)}) == base);
-    for (const char* before : {"run.seed=2", "contact.friction_deg=30", "contact.kn_N_per_m=8e5",
-                                      "contact.joints=linear", "run.dt_s=2e-5", "packing.settle_s=0.3",
-                                      "tools[0].friction_deg=20", "bin.width_m=0.31"})
+    for (const char* before :
+         {"run.seed=2", "contact.friction_deg=30", "contact.kn_N_per_m=8e5", "contact.joints=linear", "run.dt_s=2e-5",
+          "packing.settle_s=0.3", "tools[0].friction_deg=20", "bin.width_m=0.31"})
         CHECK(bed_key(small_bin, {std::string(before)}) != base);
 }
 

@@ -1,11 +1,11 @@
 #pragma once
 // Runs the built `soilbin` binary as a user would, capturing its exit code and output.
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace soilbin::testing {
 

@@ -18,8 +18,9 @@ namespace fs = std::filesystem;
 namespace {
 const fs::path scratch = fs::temp_directory_path() / "soilbin-sweep-test";
 // Six points of about a second each on the small bin.
-const std::string sweep_args = "sweep scenarios/tests/small-bin.toml --set run.duration_s=0.02 --set run.frames_every_s=0 "
-                               "--vary contact.dc=0.003,0.01,0.05 --seeds 2";
+const std::string sweep_args =
+    "sweep scenarios/tests/small-bin.toml --set run.duration_s=0.02 --set run.frames_every_s=0 "
+    "--vary contact.dc=0.003,0.01,0.05 --seeds 2";
 
 // A summary without what measures the machine (wall times, speed).
 nlohmann::json physics_of(const fs::path& summary) {
@@ -45,7 +46,8 @@ TEST_CASE("a sweep's points are the runs `soilbin run` makes, whatever the jobs"
     CHECK(sweep["points_done"] == 6);
     CHECK(sweep["grid_points"].size() == 3);
     // A row per run and per grid point, plus the headers.
-    const std::string runs = read_text((out / "sweep.csv").string()), summary = read_text((out / "sweep_summary.csv").string());
+    const std::string runs = read_text((out / "sweep.csv").string()),
+                      summary = read_text((out / "sweep_summary.csv").string());
     CHECK(std::count(runs.begin(), runs.end(), '\n') == 7);
     CHECK(std::count(summary.begin(), summary.end(), '\n') == 4);
     CHECK_THAT(summary, Catch::Contains("bonds_broken.tensile.mean"));
@@ -58,15 +60,17 @@ TEST_CASE("a sweep's points are the runs `soilbin run` makes, whatever the jobs"
     const fs::path own = scratch / "own-run";
     fs::remove_all(own);
     REQUIRE(run_soilbin("run scenarios/tests/small-bin.toml --set run.duration_s=0.02 --set run.frames_every_s=0 "
-                        "--set contact.dc=0.05 --set run.seed=2 --no-pictures --quiet --out " + own.string())
+                        "--set contact.dc=0.05 --set run.seed=2 --no-pictures --quiet --out " +
+                        own.string())
                 .exit_code == 0);
     const fs::path point = out / "points" / "5_contact.dc=0.05_run.seed=2";
-    for (const char* file : {"particles_initial.csv", "particles_final.csv", "bonds_final.csv", "timeseries.csv",
-                             "scenario.toml"})
+    for (const char* file :
+         {"particles_initial.csv", "particles_final.csv", "bonds_final.csv", "timeseries.csv", "scenario.toml"})
         CHECK(read_text((point / file).string()) == read_text((own / file).string()));
     CHECK(physics_of(point / "summary.json") == physics_of(own / "summary.json"));
     // ... though it started from the bed point 1 settled (same seed, another d_c): one bed a seed.
-    CHECK_THAT(read_text((out / "logs" / "5_contact.dc=0.05_run.seed=2.log").string()), Catch::Contains("the shared bed"));
+    CHECK_THAT(read_text((out / "logs" / "5_contact.dc=0.05_run.seed=2.log").string()),
+               Catch::Contains("the shared bed"));
     CHECK(std::distance(fs::directory_iterator(out / "beds"), fs::directory_iterator()) == 2);
 
     // Run again: every point is done, nothing runs, the same tables.
@@ -106,9 +110,10 @@ TEST_CASE("a sweep refuses bad input before it writes anything", "[sweep][cli]")
     const fs::path out = scratch / "refused";
     fs::remove_all(out);
     const std::string base = "sweep scenarios/tests/small-bin.toml --out " + out.string();
-    for (const std::string& bad : {std::string(" --vary contact.nope=1,2"), std::string(" --vary contact.dc=0.003,1.5"),
-                                   std::string(" --vary contact.dc="), std::string(" --vary contact.dc=0.1 --seeds 10001"),
-                                   std::string(" --vary contact.dc=0.01 --engine nope")}) {
+    for (const std::string& bad :
+         {std::string(" --vary contact.nope=1,2"), std::string(" --vary contact.dc=0.003,1.5"),
+          std::string(" --vary contact.dc="), std::string(" --vary contact.dc=0.1 --seeds 10001"),
+          std::string(" --vary contact.dc=0.01 --engine nope")}) {
         const auto r = run_soilbin(base + bad);
         CHECK(r.exit_code == 2);
         CHECK_THAT(r.output, Catch::Contains("soilbin:"));
@@ -117,7 +122,8 @@ TEST_CASE("a sweep refuses bad input before it writes anything", "[sweep][cli]")
     const fs::path not_a_sweep = scratch / "not-a-sweep";
     fs::create_directories(not_a_sweep);
     std::ofstream(not_a_sweep / "notes.txt") << "mine\n";
-    const auto r = run_soilbin("sweep scenarios/tests/small-bin.toml --vary contact.dc=0.01 --out " + not_a_sweep.string());
+    const auto r =
+        run_soilbin("sweep scenarios/tests/small-bin.toml --vary contact.dc=0.01 --out " + not_a_sweep.string());
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.output, Catch::Contains("holds no sweep"));
 }
@@ -125,13 +131,16 @@ TEST_CASE("a sweep refuses bad input before it writes anything", "[sweep][cli]")
 TEST_CASE("a batch scheduler lists the points, runs them one by one and collects", "[sweep][cli]") {
     const fs::path out = scratch / "batch";
     fs::remove_all(out);
-    const std::string args = "sweep scenarios/tests/small-bin.toml --set run.duration_s=0.01 --vary contact.dc=0.003,0.01 "
-                             "--out " + out.string();
+    const std::string args =
+        "sweep scenarios/tests/small-bin.toml --set run.duration_s=0.01 --vary contact.dc=0.003,0.01 "
+        "--out " +
+        out.string();
     CHECK_THAT(run_soilbin(args + " --collect").output, Catch::Contains("holds no sweep"));
     const auto list = run_soilbin(args + " --list");
     CHECK(list.exit_code == 0);
-    CHECK_THAT(list.output, Catch::Contains("1 1_contact.dc=0.01_run.seed=1 --set run.duration_s=0.01 --set contact.dc=0.01 "
-                                            "--set run.seed=1"));
+    CHECK_THAT(list.output,
+               Catch::Contains("1 1_contact.dc=0.01_run.seed=1 --set run.duration_s=0.01 --set contact.dc=0.01 "
+                               "--set run.seed=1"));
     CHECK_FALSE(fs::exists(out));
     REQUIRE(run_soilbin(args + " --point 1 --quiet").exit_code == 0);
     const auto half = run_soilbin(args + " --collect");

@@ -60,9 +60,8 @@ TEST_CASE("demo 3: the beam cracks in tension at the bottom of mid-span first", 
     // First failure well past the fitted range (0.5 mm at 0.25 s).
     CHECK(summary["first_failure_time_s"].get<double>() > 0.3);
     const auto bonds = testing::bonds_at_bonding(results);
-    const auto first = std::min_element(bonds.begin(), bonds.end(), [](const auto& a, const auto& b) {
-        return a.failure_time_s < b.failure_time_s;
-    });
+    const auto first = std::min_element(
+        bonds.begin(), bonds.end(), [](const auto& a, const auto& b) { return a.failure_time_s < b.failure_time_s; });
     // Bottom row centres at y = -0.06 m; the loader over x = 0.
     CHECK(std::fabs(first->x_m) < 0.02);
     CHECK(first->y_m < -0.055);

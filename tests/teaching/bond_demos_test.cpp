@@ -16,7 +16,7 @@ using bonds::FailureMode;
 
 namespace {
 
-constexpr double dt = 4.0e-5;  // Table 2
+constexpr double dt = 4.0e-5;                                                            // Table 2
 const double eta_t = std::sqrt(2 * 0.023 * 6.75e5), eta_s = std::sqrt(2 * 0.023 * 9e4);  // section 2.5
 
 // What the pair felt on the last step its bond was intact, and the step after.
@@ -43,7 +43,7 @@ Break step_until_broken(Engine& engine, int max_steps) {
 TEST_CASE("demo 1: the bond breaks in tension once the pair has opened d_c (r_i + r_j) (eq. 1)", "[teaching]") {
     const Scenario s = testing::teaching_scenario("01-bond-in-tension.toml");
     auto engine = testing::prepared_engine(s);
-    REQUIRE(engine->world().bonds.size() == 1);  // bonded at 1 um of overlap
+    REQUIRE(engine->world().bonds.size() == 1);                         // bonded at 1 um of overlap
     const double r_i = 0.004, r_j = 0.0035, overlap0 = 1e-6, v = 1e-3;  // the CSV
     // Eq. 1 fails once the overlap is below -d_c (r_i + r_j) = -37.5 um: after
     // (1 + 37.5) um / 1 mm/s = 0.0385 s, on step 963 (the overlap at the start
@@ -65,7 +65,8 @@ TEST_CASE("demo 1: summary.json reports the one tensile break at the time the tu
     // As the tutorial runs it, pictures and plots included.
     const auto results = std::filesystem::temp_directory_path() / "soilbin-teaching-01-cli";
     std::filesystem::remove_all(results);
-    const auto run = testing::run_soilbin("run scenarios/teaching/01-bond-in-tension.toml --quiet --out " + results.string());
+    const auto run =
+        testing::run_soilbin("run scenarios/teaching/01-bond-in-tension.toml --quiet --out " + results.string());
     REQUIRE(run.exit_code == 0);
     const auto summary = testing::read_summary(results);
     CHECK(summary["bonds_broken"]["tensile"] == 1);

@@ -67,8 +67,9 @@ TEST_CASE("demo 5: the shank's cracks start near its tip and run up towards the 
     Count above, below, near_surface;
     for (const int seed : {1, 2, 3, 4}) {
         const auto results = testing::run_demo(
-            testing::teaching_scenario("05-subsoiler-shank.toml", {"run.duration_s=0.154", "run.snapshots_s=[0.0,0.154]",
-                                                                   "run.seed=" + std::to_string(seed)}),
+            testing::teaching_scenario(
+                "05-subsoiler-shank.toml",
+                {"run.duration_s=0.154", "run.snapshots_s=[0.0,0.154]", "run.seed=" + std::to_string(seed)}),
             "05");
         const auto bonds = testing::bonds_at_bonding(results);
         const auto add = [](Count& total, const Count& c) { total.broken += c.broken, total.total += c.total; };

@@ -49,8 +49,8 @@ inline nlohmann::json read_summary(const std::filesystem::path& results) {
 
 // Two columns of timeseries.csv.
 inline std::pair<std::vector<double>, std::vector<double>> timeseries_columns(const std::filesystem::path& results,
-                                                                             const std::string& a,
-                                                                             const std::string& b) {
+                                                                              const std::string& a,
+                                                                              const std::string& b) {
     io::CSVReader<2> in((results / "timeseries.csv").string());
     in.read_header(io::ignore_extra_column, a, b);
     std::vector<double> xs, ys;
@@ -102,8 +102,7 @@ inline std::vector<BondAtBonding> bonds_at_bonding(const std::filesystem::path& 
     std::string state, time;
     while (in.read_row(i, j, state, time)) {
         const bool broken = state == "broken";
-        out.push_back({0.5 * (xs[i] + xs[j]), 0.5 * (ys[i] + ys[j]), broken,
-                       broken ? std::stod(time) : INFINITY});
+        out.push_back({0.5 * (xs[i] + xs[j]), 0.5 * (ys[i] + ys[j]), broken, broken ? std::stod(time) : INFINITY});
     }
     return out;
 }

@@ -30,8 +30,8 @@ TEST_CASE("every teaching scenario loads and is run by its tutorial page", "[tea
         bool run_by_a_page = false;
         for (const auto& page : fs::directory_iterator(source / "docs/tutorials"))
             if (page.path().filename().string().starts_with(file.substr(0, 3)) && page.path().extension() == ".md")
-                run_by_a_page |= testing::read_text(page.path().string()).find("scenarios/teaching/" + file) !=
-                                 std::string::npos;
+                run_by_a_page |=
+                    testing::read_text(page.path().string()).find("scenarios/teaching/" + file) != std::string::npos;
         CHECK(run_by_a_page);
     }
 }

@@ -2,10 +2,10 @@
 // itself is tested in Chromium by view_in_chromium.mjs.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "viewer/page_template.hpp"
 #include "viewer/view_page.hpp"
@@ -31,8 +31,8 @@ TEST_CASE("the page template carries every marker the writer fills", "[viewer]")
 }
 
 TEST_CASE("a folder without frames is refused, naming the key to set", "[viewer]") {
-    const fs::path dir =
-        fs::temp_directory_path() / ("soilbin-view-page-test-" + std::to_string(::getpid()));  // unique: tests run in parallel
+    const fs::path dir = fs::temp_directory_path() /
+                         ("soilbin-view-page-test-" + std::to_string(::getpid()));  // unique: tests run in parallel
     fs::create_directories(dir);
     CHECK_THROWS_WITH(view_page(dir), Catch::Contains("run.frames_every_s"));
     CHECK_THROWS_AS(write_view_page(dir / "missing"), std::invalid_argument);

@@ -66,7 +66,7 @@ Box2dEngine::~Box2dEngine() = default;
 
 void Box2dEngine::create_bodies() {
     b2world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));  // gravity comes with the bond layer's loads
-    b2world_->SetAllowSleeping(false);       // a sleeping body would drop the forces applied to it
+    b2world_->SetAllowSleeping(false);                         // a sleeping body would drop the forces applied to it
     b2world_->SetContinuousPhysics(false);
     b2world_->SetContactListener(listener_.get());
 
@@ -217,8 +217,10 @@ void Box2dEngine::add_contact_loads() {
                 const std::size_t w = index_of(fb);
                 const SurfaceContact s = wall_surfaces(scenario_.bin, d.position(k))[w];
                 double& es = history(wall_history_[w][k]);
-                if (s.gap_m < d.r_m[k]) loads_.add_rigid(wall_, d, k, s, Vec2{}, es, dt_s_);
-                else es = 0.0;
+                if (s.gap_m < d.r_m[k])
+                    loads_.add_rigid(wall_, d, k, s, Vec2{}, es, dt_s_);
+                else
+                    es = 0.0;
                 break;
             }
             case Part::tool: {
@@ -284,8 +286,8 @@ nlohmann::json Box2dEngine::details() const {
             {"box2d_contacts_last_step", contacts_listed_},
             {"box2d_step_time_s", box2d_time_s_},
             {"bond_layer_time_s", bond_layer_time_s_},
-            {"damping_scheme", scenario_.contact.damping == DampingScheme::implicit_per_disc ? "implicit_per_disc"
-                                                                                             : "explicit_paper"}};
+            {"damping_scheme",
+             scenario_.contact.damping == DampingScheme::implicit_per_disc ? "implicit_per_disc" : "explicit_paper"}};
 }
 
 }  // namespace soilbin::box2d

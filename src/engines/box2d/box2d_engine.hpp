@@ -58,10 +58,10 @@ private:
     std::unique_ptr<b2World> b2world_;
     std::vector<b2Body*> disc_bodies_, tool_bodies_;
 
-    std::vector<std::vector<std::int32_t>> bonds_of_disc_;  // bond indices touching each disc
-    std::vector<History> bond_history_;                      // e_s of each bonded pair, intact or broken
-    std::vector<std::int64_t> bond_evaluated_step_;          // bonds already done in this step's bond pass
-    std::unordered_map<std::uint64_t, History> contact_history_;  // pairs never bonded, keyed i * N + j
+    std::vector<std::vector<std::int32_t>> bonds_of_disc_;           // bond indices touching each disc
+    std::vector<History> bond_history_;                              // e_s of each bonded pair, intact or broken
+    std::vector<std::int64_t> bond_evaluated_step_;                  // bonds already done in this step's bond pass
+    std::unordered_map<std::uint64_t, History> contact_history_;     // pairs never bonded, keyed i * N + j
     std::vector<std::vector<History>> wall_history_, tool_history_;  // [surface][disc]
     std::vector<std::vector<std::int64_t>> tool_seen_step_;          // one contact per disc and tool
 

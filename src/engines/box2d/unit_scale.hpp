@@ -15,11 +15,11 @@
 namespace soilbin::box2d {
 
 struct UnitScale {
-    double length_per_m = 1000.0;      // Box2D units per metre
-    double force_per_N = 1000.0;       // kg unit / s^2 per N: length_per_m
-    double torque_per_Nm = 1.0e6;      // kg unit^2 / s^2 per N m: length_per_m^2
-    double inertia_per_kgm2 = 1.0e6;   // kg unit^2 per kg m^2: length_per_m^2
-    double origin_y_m = 0.0;           // y of the Box2D origin in soilbin coordinates (the bin's mid-depth)
+    double length_per_m = 1000.0;     // Box2D units per metre
+    double force_per_N = 1000.0;      // kg unit / s^2 per N: length_per_m
+    double torque_per_Nm = 1.0e6;     // kg unit^2 / s^2 per N m: length_per_m^2
+    double inertia_per_kgm2 = 1.0e6;  // kg unit^2 per kg m^2: length_per_m^2
+    double origin_y_m = 0.0;          // y of the Box2D origin in soilbin coordinates (the bin's mid-depth)
 
     static UnitScale for_length(double units_per_m, double origin_y_m) {
         return {units_per_m, units_per_m, units_per_m * units_per_m, units_per_m * units_per_m, origin_y_m};

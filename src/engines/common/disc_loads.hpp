@@ -52,8 +52,7 @@ inline void add_rigid_outcome(LoadSum& s, bool implicit, const ContactOutcome& c
 }
 
 // A disc pair's outcome into both discs' sums.
-inline void add_pair_load(LoadSum& si, LoadSum& sj, bool implicit, const ContactOutcome& c, double ri_m,
-                          double rj_m) {
+inline void add_pair_load(LoadSum& si, LoadSum& sj, bool implicit, const ContactOutcome& c, double ri_m, double rj_m) {
     const Vec2 n = c.frame.n;
     const bonds::PairForce& f = c.force;
     bonds::add_pair_side(si, n.x, n.y, f.fn_N, f.fs_N, f.cn_Ns_per_m, f.cs_Ns_per_m, ri_m, false, implicit);
@@ -94,8 +93,8 @@ inline ContactOutcome evaluate_rigid_contact(const bonds::LawParams& law, Vec2 v
                                              double r_m, const SurfaceContact& surface, Vec2 v_body_m_per_s,
                                              double& es_N, double dt_s) {
     ContactOutcome out;
-    const bonds::PairKinematics kin = bonds::disc_rigid_kinematics(surface.n, v_m_per_s, w_rad_per_s, r_m,
-                                                                   surface.gap_m, v_body_m_per_s, out.frame);
+    const bonds::PairKinematics kin =
+        bonds::disc_rigid_kinematics(surface.n, v_m_per_s, w_rad_per_s, r_m, surface.gap_m, v_body_m_per_s, out.frame);
     out.force = bonds::frictional_contact(law, kin, dt_s, es_N);
     out.load = bonds::pair_load(out.frame, out.force, r_m, 0.0);
     out.touching = kin.delta_m > 0.0;
@@ -129,8 +128,8 @@ public:
     bool add_disc_pair(const bonds::LawParams& law, const Discs& discs, bonds::BondTable& bonds, std::int32_t i,
                        std::int32_t j, std::int32_t bond, double& es_N, double time_s, double dt_s);
     // Disc k against a rigid surface moving at v_body; returns the load on the disc.
-    bonds::PairLoad add_rigid(const bonds::LawParams& law, const Discs& discs, std::size_t k, const SurfaceContact& surface,
-                              Vec2 v_body_m_per_s, double& es_N, double dt_s);
+    bonds::PairLoad add_rigid(const bonds::LawParams& law, const Discs& discs, std::size_t k,
+                              const SurfaceContact& surface, Vec2 v_body_m_per_s, double& es_N, double dt_s);
     // Disc k against tool `tool`: adds the reaction to the tool's force and moment.
     void add_tool_contact(const bonds::LawParams& law, const Discs& discs, std::size_t k, Tool& tool,
                           const SurfaceContact& surface, double& es_N, double dt_s);

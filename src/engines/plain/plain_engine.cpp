@@ -59,8 +59,10 @@ void PlainEngine::step() {
     for (std::size_t k = 0; k < n; ++k) {
         const auto walls = wall_surfaces(scenario_.bin, d.position(k));
         for (int w = 0; w < kWallCount; ++w) {
-            if (walls[w].gap_m >= d.r_m[k]) wall_es_[w][k] = 0.0;
-            else loads_.add_rigid(wall_, d, k, walls[w], Vec2{}, wall_es_[w][k], dt);
+            if (walls[w].gap_m >= d.r_m[k])
+                wall_es_[w][k] = 0.0;
+            else
+                loads_.add_rigid(wall_, d, k, walls[w], Vec2{}, wall_es_[w][k], dt);
         }
     }
     std::size_t tool_contacts = 0;
@@ -140,8 +142,8 @@ std::vector<std::vector<std::int32_t>> PlainEngine::candidate_pairs() const {
 
 nlohmann::json PlainEngine::details() const {
     return {{"pair_search", "cells one largest diameter wide, found anew each step"},
-            {"damping_scheme", scenario_.contact.damping == DampingScheme::implicit_per_disc ? "implicit_per_disc"
-                                                                                               : "explicit_paper"}};
+            {"damping_scheme",
+             scenario_.contact.damping == DampingScheme::implicit_per_disc ? "implicit_per_disc" : "explicit_paper"}};
 }
 
 }  // namespace soilbin::plain

@@ -21,8 +21,8 @@ enum DiscField { kX, kY, kVx, kVy, kW, kR, kDiscFields };
 struct DiscFieldArrays {
     const double* field[kDiscFields];
     explicit DiscFieldArrays(const Discs& d)
-        : field{d.x_m.data(), d.y_m.data(), d.vx_m_per_s.data(), d.vy_m_per_s.data(), d.w_rad_per_s.data(),
-                d.r_m.data()} {}
+        : field{d.x_m.data(),        d.y_m.data(),         d.vx_m_per_s.data(),
+                d.vy_m_per_s.data(), d.w_rad_per_s.data(), d.r_m.data()} {}
 };
 
 struct alignas(64) DiscRecord {

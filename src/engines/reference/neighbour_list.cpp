@@ -296,7 +296,8 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
                 cell_start_[c + 1] = at;
             }
         }
-        for (std::size_t k = first; k < end; ++k) cell_discs_[static_cast<std::size_t>(fill[cell_of_disc(k)]++)] = static_cast<std::int32_t>(k);
+        for (std::size_t k = first; k < end; ++k)
+            cell_discs_[static_cast<std::size_t>(fill[cell_of_disc(k)]++)] = static_cast<std::int32_t>(k);
 #pragma omp barrier
         // The discs' places and radii in the same order, so that the search reads them in a row.
         for (std::size_t s = first; s < end; ++s) {
@@ -337,14 +338,17 @@ void NeighbourList::rebuild(const Discs& d, const BondState& bonds) {
         if (filtering_) {
             std::copy(mine.pairs.begin(), mine.pairs.end(), scratch_.begin() + static_cast<std::ptrdiff_t>(p));
             std::copy(mine.es_N.begin(), mine.es_N.end(), scratch_es_N_.begin() + static_cast<std::ptrdiff_t>(p));
-            std::copy(mine.active_flag.begin(), mine.active_flag.end(), active_flag_.begin() + static_cast<std::ptrdiff_t>(p));
-            std::copy(mine.intact_flag.begin(), mine.intact_flag.end(), intact_flag_.begin() + static_cast<std::ptrdiff_t>(p));
+            std::copy(mine.active_flag.begin(), mine.active_flag.end(),
+                      active_flag_.begin() + static_cast<std::ptrdiff_t>(p));
+            std::copy(mine.intact_flag.begin(), mine.intact_flag.end(),
+                      intact_flag_.begin() + static_cast<std::ptrdiff_t>(p));
         } else {
             const std::size_t m = mine.pairs.size();
             for (std::size_t i = first; i < end; ++i) a.first_pair[i] = p + mine.first_of_disc[i - first];
             std::copy(mine.pairs.begin(), mine.pairs.end(), a.pairs.begin() + static_cast<std::ptrdiff_t>(p));
             std::copy(mine.es_N.begin(), mine.es_N.end(), a.es_N.begin() + static_cast<std::ptrdiff_t>(p));
-            std::copy(mine.intact_flag.begin(), mine.intact_flag.end(), a.intact.begin() + static_cast<std::ptrdiff_t>(p));
+            std::copy(mine.intact_flag.begin(), mine.intact_flag.end(),
+                      a.intact.begin() + static_cast<std::ptrdiff_t>(p));
             std::int32_t *first_disc = a.first_disc.data() + p, *second_disc = a.second_disc.data() + p;
             std::int32_t widest = 0;
             for (std::size_t q = 0; q < m; ++q) {
@@ -378,10 +382,10 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, const BondState
     out.active = 0;
     out.first_of_disc.resize(end - first + 1);
     // Cursor into the previous list, sorted the same way.
-    std::size_t old = static_cast<std::size_t>(
-        std::lower_bound(pairs_.begin(), pairs_.end(), static_cast<std::int32_t>(first),
-                         [](const PairEntry& p, std::int32_t i) { return p.i < i; }) -
-        pairs_.begin());
+    std::size_t old =
+        static_cast<std::size_t>(std::lower_bound(pairs_.begin(), pairs_.end(), static_cast<std::int32_t>(first),
+                                                  [](const PairEntry& p, std::int32_t i) { return p.i < i; }) -
+                                 pairs_.begin());
     const double *x = d.x_m.data(), *y = d.y_m.data(), *r = d.r_m.data();
     const std::int32_t *cell_start = cell_start_.data(), *cell_discs = cell_discs_.data();
     const double skin_m = skin_m_, active_skin_m = active_skin_m_;
@@ -413,12 +417,15 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, const BondState
                 const auto lanes = static_cast<__mmask8>(left >= 8 ? 0xff : (1u << left) - 1);
                 const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(lanes, cell_x + s), xi8);
                 const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(lanes, cell_y + s), yi8);
-                const __m512d cutoff = _mm512_add_pd(_mm512_add_pd(ri8, _mm512_maskz_loadu_pd(lanes, cell_r + s)), skin8);
+                const __m512d cutoff =
+                    _mm512_add_pd(_mm512_add_pd(ri8, _mm512_maskz_loadu_pd(lanes, cell_r + s)), skin8);
                 const __m512d dist_sq = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
                 const __m256i j = _mm256_maskz_loadu_epi32(lanes, cell_discs + s);
-                const __mmask8 keep = _mm512_mask_cmp_pd_mask(lanes, dist_sq, _mm512_mul_pd(cutoff, cutoff), _CMP_LT_OQ) &
-                                      _mm256_cmpgt_epi32_mask(j, self8);
-                _mm256_storeu_si256(reinterpret_cast<__m256i*>(candidates + found), _mm256_maskz_compress_epi32(keep, j));
+                const __mmask8 keep =
+                    _mm512_mask_cmp_pd_mask(lanes, dist_sq, _mm512_mul_pd(cutoff, cutoff), _CMP_LT_OQ) &
+                    _mm256_cmpgt_epi32_mask(j, self8);
+                _mm256_storeu_si256(reinterpret_cast<__m256i*>(candidates + found),
+                                    _mm256_maskz_compress_epi32(keep, j));
                 found += static_cast<std::size_t>(__builtin_popcount(keep));
             }
 #endif
@@ -442,8 +449,7 @@ void NeighbourList::find_pairs(const Discs& d, const Grid& grid, const BondState
             const std::int32_t j = candidates[a];
             PairEntry entry{static_cast<std::int32_t>(i), j, -1};
             double es_N = 0.0;
-            while (old < pairs_.size() &&
-                   (pairs_[old].i < entry.i || (pairs_[old].i == entry.i && pairs_[old].j < j)))
+            while (old < pairs_.size() && (pairs_[old].i < entry.i || (pairs_[old].i == entry.i && pairs_[old].j < j)))
                 ++old;
             if (old < pairs_.size() && pairs_[old].i == entry.i && pairs_[old].j == j) {
                 entry.bond = pairs_[old].bond;

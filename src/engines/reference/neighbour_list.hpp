@@ -35,8 +35,8 @@
 namespace soilbin::reference {
 
 struct PairEntry {
-    std::int32_t i = 0, j = 0;   // i < j
-    std::int32_t bond = -1;      // index in the BondTable, -1 if never bonded
+    std::int32_t i = 0, j = 0;  // i < j
+    std::int32_t bond = -1;     // index in the BondTable, -1 if never bonded
 };
 
 class NeighbourList {
@@ -120,7 +120,8 @@ private:
         std::vector<double> es_N;
         std::vector<std::uint8_t> active_flag, intact_flag;
         std::size_t active = 0;
-        std::vector<std::size_t> first_of_disc;  // where each of the thread's discs' pairs start in `pairs`, and the end
+        std::vector<std::size_t>
+            first_of_disc;  // where each of the thread's discs' pairs start in `pairs`, and the end
         std::vector<std::int32_t> candidates;
     };
     // The active pairs, as the kernel reads them, and where each is listed.
@@ -137,8 +138,8 @@ private:
         return static_cast<double>(active) <= kWorthFiltering * static_cast<double>(listed);
     }
     void rebuild(const Discs& discs, const BondState& bonds);
-    void find_pairs(const Discs& discs, const Grid& grid, const BondState& bonds, std::size_t first,
-                    std::size_t end, FoundPairs& out) const;
+    void find_pairs(const Discs& discs, const Grid& grid, const BondState& bonds, std::size_t first, std::size_t end,
+                    FoundPairs& out) const;
     // The active pairs' springs and bonds back into the listed pairs.
     void keep_active_history();
     // Which listed pairs are active and which bonds hold, now (active_flag_, intact_flag_).
@@ -146,7 +147,7 @@ private:
     // The flagged pairs into the active pairs (all of them where not
     // filtering; where `may_stop_filtering`, first whether filtering pays).
     void choose_active(const Discs& discs, bool may_stop_filtering);
-    std::size_t first_listed(std::size_t k) const;  // the first listed pair of disc k or after
+    std::size_t first_listed(std::size_t k) const;      // the first listed pair of disc k or after
     double worst_move_sq_m2(const Discs& discs) const;  // since the last refresh
     static double largest_move_sq_m2(const Discs& d, const double* x0, const double* y0, std::size_t first,
                                      std::size_t end);
@@ -162,7 +163,7 @@ private:
     ActivePairs active_;
     std::vector<std::int32_t> cell_start_, cell_discs_;
     std::vector<std::int32_t> cell_column_, cell_row_;  // each disc's cell, as Grid::cell_of gives it
-    std::vector<double> cell_x_, cell_y_, cell_r_;  // the discs' places and radii in cell order
+    std::vector<double> cell_x_, cell_y_, cell_r_;      // the discs' places and radii in cell order
     std::vector<FoundPairs> found_;
     std::vector<std::int32_t> cell_fill_;  // per thread and cell: its discs' count, then where the next goes
     std::vector<std::uint8_t> active_flag_, intact_flag_;  // per listed pair, at the last refresh

@@ -5,8 +5,8 @@
 
 #include "bonds/pair_kinematics.hpp"
 #include "engines/common/disc_loads.hpp"
-#include "engines/reference/select_law.hpp"
 #include "engines/reference/record_rows.hpp"
+#include "engines/reference/select_law.hpp"
 
 namespace soilbin::reference {
 
@@ -100,8 +100,9 @@ void lay_out_tile(const DiscRecords& records, const std::int32_t* first, const s
 // their rows in the block's, into the block's forces (then the ring's
 // records) and its entries from `at` on.
 template <bool ReachesPast>
-[[gnu::always_inline]] inline void evaluate_tile(const bonds::LawParams& law_params, double dt_s, double* es, std::size_t first_pair, std::size_t m,
-                   const PairForces* kept, PairBlock& block, std::size_t at) {
+[[gnu::always_inline]] inline void evaluate_tile(const bonds::LawParams& law_params, double dt_s, double* es,
+                                                 std::size_t first_pair, std::size_t m, const PairForces* kept,
+                                                 PairBlock& block, std::size_t at) {
     const double *sep_x = block.rows[kSepX], *sep_y = block.rows[kSepY], *dvx = block.rows[kDvx];
     const double *dvy = block.rows[kDvy], *spin = block.rows[kSpin], *sum_r = block.rows[kSumR];
     const double *dist_sq = block.rows[kDistSq], *dist = block.rows[kDist], *inverse_dist = block.rows[kInverseDist];
@@ -162,9 +163,8 @@ void store_pair_records(const PairBlock& block, std::size_t m, PairRing& ring, s
 }  // namespace
 
 void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRecords& records,
-                         const std::int32_t* intact, NeighbourList& list, std::size_t first_pair,
-                         std::size_t end_pair, std::size_t end_disc, const PairForces* kept, PairRing& ring,
-                         PairBlock& block) {
+                         const std::int32_t* intact, NeighbourList& list, std::size_t first_pair, std::size_t end_pair,
+                         std::size_t end_disc, const PairForces* kept, PairRing& ring, PairBlock& block) {
     const std::size_t n = end_pair - first_pair;
     block.start(n);
     for (std::size_t tile0 = 0, m = 0; tile0 < n; tile0 += m) {
@@ -173,11 +173,15 @@ void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRec
         const std::int32_t* first = list.first_discs() + first_pair + tile0;
         const std::int32_t* second = list.second_discs() + first_pair + tile0;
         for (std::size_t q = 0; q < m; ++q) block.bonded[q] = intact[first_pair + tile0 + q];
-        if (kept) lay_out_tile<true>(records, first, second, m, end_disc, block);
-        else lay_out_tile<false>(records, first, second, m, end_disc, block);
+        if (kept)
+            lay_out_tile<true>(records, first, second, m, end_disc, block);
+        else
+            lay_out_tile<false>(records, first, second, m, end_disc, block);
         double* es = list.springs_N().data() + first_pair + tile0;
-        if (kept) evaluate_tile<true>(law, dt_s, es, first_pair + tile0, m, kept, block, tile0);
-        else evaluate_tile<false>(law, dt_s, es, first_pair + tile0, m, kept, block, tile0);
+        if (kept)
+            evaluate_tile<true>(law, dt_s, es, first_pair + tile0, m, kept, block, tile0);
+        else
+            evaluate_tile<false>(law, dt_s, es, first_pair + tile0, m, kept, block, tile0);
         store_pair_records(block, m, ring, ring.slot(first_pair + tile0));
     }
 }

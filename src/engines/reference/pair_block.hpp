@@ -31,7 +31,7 @@ enum PairRow { kSepX, kSepY, kDvx, kDvy, kSpin, kSumR, kDistSq, kDist, kInverseD
 struct PairBlock {
     // As wide as a double, so that the law's loop keeps eight pairs to a vector.
     std::vector<std::int64_t> failed;  // a bonds::FailureMode, on the step the bond breaks
-    std::int64_t touching_pairs = 0;    // the block's pairs whose discs overlap (this thread's pairs)
+    std::int64_t touching_pairs = 0;   // the block's pairs whose discs overlap (this thread's pairs)
     bool any_failed = false;
     // kTile pairs at a time: what the law takes of each (PairRow by PairRow);
     // 1 where the bond holds; 1 where the pair reaches past the thread's discs.
@@ -54,9 +54,8 @@ struct PairBlock {
 // and its forces are copied from `kept` (indexed by pair). Where no pair of
 // the block can reach that far, `kept` is null.
 void evaluate_pair_block(const bonds::LawParams& law, double dt_s, const DiscRecords& records,
-                         const std::int32_t* intact, NeighbourList& list, std::size_t first_pair,
-                         std::size_t end_pair, std::size_t end_disc, const PairForces* kept, PairRing& ring,
-                         PairBlock& block);
+                         const std::int32_t* intact, NeighbourList& list, std::size_t first_pair, std::size_t end_pair,
+                         std::size_t end_disc, const PairForces* kept, PairRing& ring, PairBlock& block);
 
 // The same for m <= PairBlock::kTile pairs named by their place in the list
 // (pairs[q]), their discs read from `d`: the block's forces and failures are

@@ -87,13 +87,20 @@ struct LaneSums {
 // Group g's discs in `lanes` at once: add_disc_pairs lane by lane. (Inlined,
 // as GCC does by itself when the sums are written out in intrinsics.)
 template <bool Implicit>
-[[gnu::always_inline]] inline void add_group_pairs(const PairIncidence& incidence, const PairRing& ring, const double* r_m, std::size_t g,
-                     __mmask8 lanes, BlockLoads& loads) {
+[[gnu::always_inline]] inline void add_group_pairs(const PairIncidence& incidence, const PairRing& ring,
+                                                   const double* r_m, std::size_t g, __mmask8 lanes,
+                                                   BlockLoads& loads) {
     const std::size_t o = g * kLanes - loads.base;
     const Lanes r{_mm512_maskz_loadu_pd(lanes, r_m + g * kLanes)};
-    LaneSums s{{_mm512_load_pd(loads.fx_N + o)}, {_mm512_load_pd(loads.fy_N + o)}, {_mm512_load_pd(loads.torque_Nm + o)},
-               {{_mm512_load_pd(loads.xx + o)}, {_mm512_load_pd(loads.xy + o)}, {_mm512_load_pd(loads.yy + o)},
-                {_mm512_load_pd(loads.xw + o)}, {_mm512_load_pd(loads.yw + o)}, {_mm512_load_pd(loads.ww + o)}}};
+    LaneSums s{{_mm512_load_pd(loads.fx_N + o)},
+               {_mm512_load_pd(loads.fy_N + o)},
+               {_mm512_load_pd(loads.torque_Nm + o)},
+               {{_mm512_load_pd(loads.xx + o)},
+                {_mm512_load_pd(loads.xy + o)},
+                {_mm512_load_pd(loads.yy + o)},
+                {_mm512_load_pd(loads.xw + o)},
+                {_mm512_load_pd(loads.yw + o)},
+                {_mm512_load_pd(loads.ww + o)}}};
     // Each row's slots (incidence), padded with the slot that stays zero;
     // lanes outside the block read a pair of theirs, and are not stored.
     const std::size_t d0 = g * kLanes;
@@ -141,8 +148,10 @@ void add_pair_sums(const PairIncidence& incidence, const PairRing& ring, const d
 
 void add_pair_sums(const PairIncidence& incidence, const PairRing& ring, const double* r_m, std::size_t first,
                    std::size_t end, bool implicit, BlockLoads& loads) {
-    if (implicit) add_pair_sums<true>(incidence, ring, r_m, first, end, loads);
-    else add_pair_sums<false>(incidence, ring, r_m, first, end, loads);
+    if (implicit)
+        add_pair_sums<true>(incidence, ring, r_m, first, end, loads);
+    else
+        add_pair_sums<false>(incidence, ring, r_m, first, end, loads);
 }
 
 }  // namespace soilbin::reference

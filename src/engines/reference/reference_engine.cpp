@@ -129,9 +129,7 @@ void ReferenceEngine::step() {
         const auto team = static_cast<std::size_t>(omp_get_num_threads());
         const auto thread = static_cast<std::size_t>(omp_get_thread_num());
         // A smaller team than asked for splits the discs evenly.
-        const auto first_of = [&](std::size_t t) {
-            return team == threads ? split_.first(t) : d.size() * t / team;
-        };
+        const auto first_of = [&](std::size_t t) { return team == threads ? split_.first(t) : d.size() * t / team; };
         sweep(thread, team, first_of, tallies_[thread]);
     }
     // The ranges move towards equal finishing times (a thread's evaluation of
@@ -140,7 +138,8 @@ void ReferenceEngine::step() {
     for (std::size_t t = 0; t < threads; ++t) busy_s_[t] = tallies_[t].finished_s - started_s;
     split_.rebalance(busy_s_);
     worst_move_sq_m2_ = 0.0;
-    for (std::size_t t = 0; t < threads; ++t) worst_move_sq_m2_ = std::max(worst_move_sq_m2_, tallies_[t].worst_move_sq_m2);
+    for (std::size_t t = 0; t < threads; ++t)
+        worst_move_sq_m2_ = std::max(worst_move_sq_m2_, tallies_[t].worst_move_sq_m2);
     record_failures();
     sum_tool_loads();
     advance_tools_and_clock(world_, dt_s_, tools_frozen_);
@@ -234,8 +233,8 @@ void ReferenceEngine::tally_block_pairs(std::size_t block_pair, std::size_t end_
     const std::int64_t* failed = results.failed.data();
     for (std::size_t q = 0; q < end_pair - block_pair; ++q)
         if (failed[q])
-            tally.failures.push_back({block_pair + q, list_.pairs()[block_pair + q].bond,
-                                      static_cast<bonds::FailureMode>(failed[q])});
+            tally.failures.push_back(
+                {block_pair + q, list_.pairs()[block_pair + q].bond, static_cast<bonds::FailureMode>(failed[q])});
 }
 
 // The law for the m pairs pairs[q] (which reach this thread's discs from an
@@ -295,9 +294,9 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
         share.touching = 0;
         const Tool& tool = world_.tools[t];
         const Vec2 c = d.position(k);
-        const std::optional<SurfaceContact> s =
-            tool_boxes_[t].near(c, list_.largest_radius_m()) ? tool_surface(tool, c, r, rigid_.tool_pieces(t, slot))
-                                                             : std::nullopt;
+        const std::optional<SurfaceContact> s = tool_boxes_[t].near(c, list_.largest_radius_m())
+                                                    ? tool_surface(tool, c, r, rigid_.tool_pieces(t, slot))
+                                                    : std::nullopt;
         if (!s) {
             tool_es_[t][k] = 0.0;
             continue;
@@ -310,7 +309,8 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
 }
 
 double ReferenceEngine::move_discs(std::size_t first, std::size_t end, const BlockLoads& loads) {
-    return keeps_disc_loads_ ? move_discs_keeping<true>(first, end, loads) : move_discs_keeping<false>(first, end, loads);
+    return keeps_disc_loads_ ? move_discs_keeping<true>(first, end, loads)
+                             : move_discs_keeping<false>(first, end, loads);
 }
 
 // The semi-implicit update of discs [first, end) (a block) from their complete
@@ -342,7 +342,7 @@ double ReferenceEngine::move_discs_keeping(std::size_t first, std::size_t end, c
         const bonds::VelocityIncrement du =
             bonds::implicit_increment(m[b], inertia[b], damping, fx[b], fy[b], torque[b], dt);
         if constexpr (KeepLoads) fx_out[b] = fx[b], fy_out[b] = fy[b], torque_out[b] = torque[b];  // for observers
-        const bool held = held_flag[b] != 0;  // keeps its velocity
+        const bool held = held_flag[b] != 0;                                                       // keeps its velocity
         // The new velocities and places from registers: reading them back from their (masked) stores stalls.
         const double vx_b = held ? vx[b] : vx[b] + du.dvx_m_per_s;
         const double vy_b = held ? vy[b] : vy[b] + du.dvy_m_per_s;
@@ -396,7 +396,8 @@ World ReferenceEngine::take_world() {
     // A bond missing from the active pairs has separated: its spring is zero.
     for (std::size_t b = 0; b < table.size(); ++b) table.set_shear_spring_N(static_cast<std::int32_t>(b), 0.0);
     for (std::size_t p = 0; p < list_.pairs().size(); ++p)
-        if (const std::int32_t bond = list_.pairs()[p].bond; bond >= 0) table.set_shear_spring_N(bond, list_.springs_N()[p]);
+        if (const std::int32_t bond = list_.pairs()[p].bond; bond >= 0)
+            table.set_shear_spring_N(bond, list_.springs_N()[p]);
     return std::move(world_);
 }
 
@@ -412,17 +413,22 @@ double ReferenceEngine::max_overlap_m() {
 }
 
 nlohmann::json ReferenceEngine::details() const {
-    return {{"neighbour_list_builds", list_.builds()}, {"active_pair_refreshes", list_.refreshes()},
-            {"tool_list_builds", rigid_.tool_builds()}, {"listed_pairs", list_.listed_pairs().size()},
+    return {{"neighbour_list_builds", list_.builds()},
+            {"active_pair_refreshes", list_.refreshes()},
+            {"tool_list_builds", rigid_.tool_builds()},
+            {"listed_pairs", list_.listed_pairs().size()},
             {"active_pairs", list_.pairs().size()},
-            {"thread_first_discs", [&] {
+            {"thread_first_discs",
+             [&] {
                  std::vector<std::size_t> first;
                  for (std::size_t t = 0; t < split_.threads(); ++t) first.push_back(split_.first(t));
                  return first;
              }()},
-            {"verlet_skin_m", list_.skin_m()}, {"active_skin_m", list_.active_skin_m()},
+            {"verlet_skin_m", list_.skin_m()},
+            {"active_skin_m", list_.active_skin_m()},
             // The window the rings hold: the farthest a pair reaches, in discs, and the pair ring's size.
-            {"max_span_discs", list_.max_span()}, {"pair_ring_slots", incidence_.ring_size()},
+            {"max_span_discs", list_.max_span()},
+            {"pair_ring_slots", incidence_.ring_size()},
             {"discs_near_walls_or_tools", rigid_.near_any().size()},
             {"damping_scheme", implicit_damping_ ? "implicit_per_disc" : "explicit_paper"}};
 }

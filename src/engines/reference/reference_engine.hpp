@@ -122,7 +122,7 @@ private:
         };
         std::vector<Failure> failures;
         std::size_t touching_pairs = 0;
-        double finished_s = 0.0;  // when the thread was done with the step (omp_get_wtime)
+        double finished_s = 0.0;        // when the thread was done with the step (omp_get_wtime)
         double worst_move_sq_m2 = 0.0;  // the largest squared move of its discs since the list's build
     };
     std::vector<ThreadTally> tallies_;

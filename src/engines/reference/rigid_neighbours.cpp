@@ -37,8 +37,8 @@ std::uint64_t RigidNeighbours::PieceBoxes::near(Vec2 c, double reach_m, bool& an
     std::uint64_t pieces = 0;
 #pragma omp simd reduction(| : pieces)
     for (std::size_t p = 0; p < boxed; ++p) {
-        const bool inside = (c.x > lx[p] - reach_m) & (c.x < hx[p] + reach_m) & (c.y > ly[p] - reach_m) &
-                            (c.y < hy[p] + reach_m);
+        const bool inside =
+            (c.x > lx[p] - reach_m) & (c.x < hx[p] + reach_m) & (c.y > ly[p] - reach_m) & (c.y < hy[p] + reach_m);
         pieces |= static_cast<std::uint64_t>(inside) << p;
     }
     any = pieces != 0;
@@ -55,8 +55,10 @@ void RigidNeighbours::find(const BinSettings* bin, const Discs& d, const std::ve
     ++tool_builds_;
     const std::size_t n = d.size(), tool_count = tools.size();
     const double margin_m = 2.0 * skin_m_;
-    if (bin) near_wall_.resize(n);  // every disc's flag is written below
-    else if (near_wall_.size() != n) near_wall_.assign(n, 0);
+    if (bin)
+        near_wall_.resize(n);  // every disc's flag is written below
+    else if (near_wall_.size() != n)
+        near_wall_.assign(n, 0);
     // Refilled in place: a rebuild allocates nothing once the sizes settle.
     for (auto* v : {&tool_slot_, &tool_discs_}) v->resize(tool_count);
     tool_pieces_.resize(tool_count);

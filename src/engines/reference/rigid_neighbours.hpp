@@ -24,8 +24,7 @@ public:
     // disc left out is cleared (it cannot be touching).
     void rebuild(const BinSettings& bin, const Discs& discs, const std::vector<Tool>& tools,
                  std::vector<std::vector<double>>& wall_es_N, std::vector<std::vector<double>>& tool_es_N);
-    void rebuild_tools(const Discs& discs, const std::vector<Tool>& tools,
-                       std::vector<std::vector<double>>& tool_es_N);
+    void rebuild_tools(const Discs& discs, const std::vector<Tool>& tools, std::vector<std::vector<double>>& tool_es_N);
     bool tools_moved_too_far(const std::vector<Tool>& tools) const;
 
     bool near_wall(std::size_t k) const { return near_wall_[k] != 0; }

@@ -13,20 +13,19 @@
 namespace soilbin::reference {
 
 struct SelectedForce {
-    double fn_N, fs_N;               // as bonds::PairForce
+    double fn_N, fs_N;                // as bonds::PairForce
     double cn_Ns_per_m, cs_Ns_per_m;  // the dashpots that acted
-    double es_N;                     // the tangential spring after the step
-    std::int64_t failed;             // a bonds::FailureMode (as wide as a double, so that loops of doubles keep eight lanes)
+    double es_N;                      // the tangential spring after the step
+    std::int64_t failed;  // a bonds::FailureMode (as wide as a double, so that loops of doubles keep eight lanes)
 };
 
 // bonds::pair_force for a pair with kinematics (delta_m, sum_radii_m,
 // vn_m_per_s, vt_m_per_s), spring es_N before the step, bonded or not.
-inline SelectedForce select_pair_force(const bonds::LawParams& p, double delta_m, double sum_radii_m,
-                                       double vn_m_per_s, double vt_m_per_s, double dt_s, double es_N,
-                                       bool intact) {
-    const double es_advanced = es_N + p.ks_N_per_m * vt_m_per_s * dt_s;       // eq. 4
+inline SelectedForce select_pair_force(const bonds::LawParams& p, double delta_m, double sum_radii_m, double vn_m_per_s,
+                                       double vt_m_per_s, double dt_s, double es_N, bool intact) {
+    const double es_advanced = es_N + p.ks_N_per_m * vt_m_per_s * dt_s;  // eq. 4
     const bool compressed = delta_m > 0.0;
-    const double en_compression = p.kn_N_per_m * delta_m;                      // eq. 2
+    const double en_compression = p.kn_N_per_m * delta_m;  // eq. 2
     // Through Fig. 5's joints (bonds::compression_normal, bonds::tension_normal):
     // std::max(x, floor_N) is (x < floor_N ? floor_N : x), the branchy law's test;
     // std::min(x, ceiling_N) is (ceiling_N < x ? ceiling_N : x).
@@ -37,18 +36,18 @@ inline SelectedForce select_pair_force(const bonds::LawParams& p, double delta_m
     const double fn_tension_free = p.kt_N_per_m * delta_m - p.eta_t_Ns_per_m * vn_m_per_s;  // eq. 3
     const double fn_tension = std::min(fn_tension_free, ceiling_N);
     const double cn_tension = fn_tension_free > ceiling_N ? 0.0 : p.eta_t_Ns_per_m;
-    const double fs_elastic = es_advanced + p.eta_s_Ns_per_m * vt_m_per_s;     // eq. 4
-    const double friction = en_compression * p.tan_phi;                        // eqs. 9, 10
+    const double fs_elastic = es_advanced + p.eta_s_Ns_per_m * vt_m_per_s;  // eq. 4
+    const double friction = en_compression * p.tan_phi;                     // eqs. 9, 10
     const double es_at_friction = std::copysign(friction, es_advanced);
     const double abs_es = std::fabs(es_advanced);
 
     // An intact bond: the failures in the order of Fig. 10.
-    const bool tensile = delta_m < -p.dc * sum_radii_m;                        // eq. 1
+    const bool tensile = delta_m < -p.dc * sum_radii_m;                                         // eq. 1
     const bool shear_compression = !tensile & compressed & (abs_es > friction + p.cohesion_N);  // eq. 5
-    const bool shear_tension = !tensile & !compressed & (abs_es > p.cohesion_N);               // eq. 6
-    const bool bond_force_gone = tensile | shear_tension;                     // eqs. 7, 8
+    const bool shear_tension = !tensile & !compressed & (abs_es > p.cohesion_N);                // eq. 6
+    const bool bond_force_gone = tensile | shear_tension;                                       // eqs. 7, 8
     // Not bonded: Coulomb's limit while touching.
-    const bool sliding = abs_es > friction;                                    // eq. 10
+    const bool sliding = abs_es > friction;  // eq. 10
 
     // Each output: the bonded case, else the unbonded one.
     SelectedForce f;

@@ -32,7 +32,8 @@ void ThreadSplit::rebalance(const std::vector<double>& busy_s) {
         next[b] = static_cast<std::size_t>(0.5 * (static_cast<double>(first_[b]) + wanted));
     }
     // Keep every range non-empty and in order.
-    for (std::size_t b = 1; b < threads; ++b) next[b] = std::clamp(next[b], next[b - 1] + 1, first_.back() - (threads - b));
+    for (std::size_t b = 1; b < threads; ++b)
+        next[b] = std::clamp(next[b], next[b - 1] + 1, first_.back() - (threads - b));
     first_.swap(next);
 }
 

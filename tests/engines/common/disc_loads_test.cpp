@@ -57,7 +57,7 @@ TEST_CASE("a disc pair held at Fig. 5's joint adds no normal dashpot to the impl
     CHECK(held.fx_N == 0.0);
     CHECK(held.damping.xx == 0.0);  // n = x: the normal dashpot's only entry
     CHECK(held.damping.xy == 0.0);
-    CHECK(held.damping.yy > 0.0);   // the tangential dashpot (along t = y) still acts
+    CHECK(held.damping.yy > 0.0);  // the tangential dashpot (along t = y) still acts
     // The linear law pulls disc 0 towards disc 1 and treats the whole dashpot implicitly.
     const LoadSum pulled = opening_pair_load(bonds::NormalJoints::linear, c);
     CHECK(c.force.fn_N == Approx(2.7 - 0.1 * eta_n).epsilon(1e-6));

@@ -43,7 +43,7 @@ void require_records(const DiscRecords& ring, const Discs& d, std::size_t first,
 TEST_CASE("a disc ring's records hold their discs' numbers across odd starts and wrap-around", "[reference]") {
     const Discs d = numbered_discs(100);
     DiscRecords ring;
-    ring.reserve(40);  // 64 slots
+    ring.reserve(40);                               // 64 slots
     reference::copy_disc_records(d, 13, 60, ring);  // starts off a multiple of eight, ends off one
     require_records(ring, d, 13, 60);
     reference::copy_disc_records(d, 60, 61, ring);  // one disc

@@ -159,9 +159,11 @@ TEST_CASE("with the linear joints or the explicit dashpots the kernel still step
           "[reference]") {
     omp_set_num_threads(2);
     for (const std::vector<std::string>& overrides :
-         {std::vector<std::string>{"contact.joints=linear"}, std::vector<std::string>{"contact.damping=explicit", "run.dt_s=2e-5"}}) {
+         {std::vector<std::string>{"contact.joints=linear"},
+          std::vector<std::string>{"contact.damping=explicit", "run.dt_s=2e-5"}}) {
         INFO(overrides.front());
-        const Scenario s = load_scenario(std::string(SOILBIN_SOURCE_DIR) + "/scenarios/tests/small-bin.toml", overrides);
+        const Scenario s =
+            load_scenario(std::string(SOILBIN_SOURCE_DIR) + "/scenarios/tests/small-bin.toml", overrides);
         reference::ReferenceEngine engine(s, bonded_bed());
         plain::PlainEngine plain(s, bonded_bed());
         for (int k = 0; k < kSteps; ++k) {

@@ -22,7 +22,7 @@ TEST_CASE("a mirror-symmetric bed under the paper's two shanks stays symmetric, 
     // Rows of 7 mm discs 2 um closer than touching, each row symmetric about x = 0.
     World w;
     const double r = 0.0035, spacing = 2 * r - 2e-6, row_height = spacing * std::sqrt(3.0) / 2;
-    for (int row = 0; -s.bin.depth_m + r + row * row_height < -r; ++row) {
+    for (int row = 0; - s.bin.depth_m + r + row * row_height < -r; ++row) {
         const int n = row % 2 == 0 ? 228 : 227;
         for (int k = 0; k < n; ++k)
             w.discs.add({(k - (n - 1) / 2.0) * spacing, -s.bin.depth_m + r + row * row_height}, r, 0.023, 1);
@@ -49,9 +49,10 @@ TEST_CASE("a mirror-symmetric bed under the paper's two shanks stays symmetric, 
     for (std::size_t k = 0; k < n; ++k) {
         worst_m = std::max({worst_m, std::fabs(end.discs.x_m[k] + end.discs.x_m[mirror[k]]),
                             std::fabs(end.discs.y_m[k] - end.discs.y_m[mirror[k]])});
-        worst_rad_per_s = std::max(worst_rad_per_s, std::fabs(end.discs.w_rad_per_s[k] + end.discs.w_rad_per_s[mirror[k]]));
+        worst_rad_per_s =
+            std::max(worst_rad_per_s, std::fabs(end.discs.w_rad_per_s[k] + end.discs.w_rad_per_s[mirror[k]]));
     }
-    CHECK(worst_m < 1e-10);          // rounding only: the discs are summed in another order on each side
+    CHECK(worst_m < 1e-10);  // rounding only: the discs are summed in another order on each side
     CHECK(worst_rad_per_s < 1e-5);
     CHECK(end.tools[0].work_on_soil_J == Approx(end.tools[1].work_on_soil_J).epsilon(1e-9));
     const nlohmann::json m = metrics::failure_metrics(metrics::metrics_input(s, initial, end));

@@ -141,7 +141,8 @@ TEST_CASE("a pair with an intact bond or a spring stays active however far apart
 TEST_CASE("in a dense bed every listed pair is active: leaving out so few would not pay", "[neighbours]") {
     Discs d;  // a triangular lattice of touching 8 mm discs: each listed pair touches
     for (int row = 0; row < 30; ++row)
-        for (int col = 0; col < 30; ++col) d.add({0.008 * col + 0.004 * (row % 2), 0.008 * 0.8660254 * row}, 0.004, 0.02, 0);
+        for (int col = 0; col < 30; ++col)
+            d.add({0.008 * col + 0.004 * (row % 2), 0.008 * 0.8660254 * row}, 0.004, 0.02, 0);
     NeighbourList list(0.0035, 0.0009);
     list.update(d, true);
     CHECK_FALSE(list.filtering());
@@ -162,7 +163,7 @@ TEST_CASE("pairs keep their history across a rebuild, new pairs start clean", "[
     }
     const std::size_t before = list.pairs().size();
     CHECK(list.update(d) == NeighbourList::Update::none);  // nothing moved: no rebuild
-    d.x_m[0] += 0.0006;                                     // past half the skin
+    d.x_m[0] += 0.0006;                                    // past half the skin
     CHECK(list.update(d) == NeighbourList::Update::rebuilt);
     REQUIRE(list.pairs().size() > before / 2);
     for (std::size_t k = 0; k < list.pairs().size(); ++k) {

@@ -37,7 +37,8 @@ TEST_CASE("each disc's pairs are laid out in its sum's order, on the right side,
     for (std::size_t p = 0; p < list.pairs().size(); ++p)
         expected[static_cast<std::size_t>(list.pairs()[p].j)].push_back({slot(p), true});
     for (std::size_t k = 0; k < d.size(); ++k)
-        for (std::size_t p = list.first_pair(k); p < list.first_pair(k + 1); ++p) expected[k].push_back({slot(p), false});
+        for (std::size_t p = list.first_pair(k); p < list.first_pair(k + 1); ++p)
+            expected[k].push_back({slot(p), false});
 
     REQUIRE(incidence.groups() == (d.size() + 7) / 8);
     std::size_t listed = 0;

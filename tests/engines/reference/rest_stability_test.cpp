@@ -30,8 +30,8 @@ double max_spin_after(DampingScheme scheme, int steps) {
     REQUIRE(engine.install_bonds() > 300);
     for (int k = 0; k < steps; ++k) engine.step();
     const auto& spin = engine.world().discs.w_rad_per_s;
-    return std::fabs(*std::max_element(spin.begin(), spin.end(),
-                                       [](double a, double b) { return std::fabs(a) < std::fabs(b); }));
+    return std::fabs(
+        *std::max_element(spin.begin(), spin.end(), [](double a, double b) { return std::fabs(a) < std::fabs(b); }));
 }
 
 double max_of(const std::vector<double>& a, const std::vector<double>& b) {
@@ -44,8 +44,8 @@ double max_of(const std::vector<double>& a, const std::vector<double>& b) {
 
 TEST_CASE("explicit dashpots at Table 2's values spin a close-packed patch up, the implicit ones do not",
           "[stability]") {
-    CHECK(max_spin_after(DampingScheme::explicit_paper, 60) > 1.0);        // grown over 1000-fold
-    CHECK(max_spin_after(DampingScheme::implicit_per_disc, 60) < 1e-3);    // decayed
+    CHECK(max_spin_after(DampingScheme::explicit_paper, 60) > 1.0);      // grown over 1000-fold
+    CHECK(max_spin_after(DampingScheme::implicit_per_disc, 60) < 1e-3);  // decayed
 }
 
 TEST_CASE("a settled bed with the paper's values stays at rest for a second", "[stability][slow]") {

@@ -92,8 +92,8 @@ TEST_CASE("A tool's list keeps every disc, and every piece of the disc's, that c
             CHECK(all->n.y == listed_pieces->n.y);
         }
     }
-    CHECK(touching > 1000);                   // the comparison saw contacts
-    CHECK(with_few_pieces > 10 * listed);     // and most listed discs try only a few of the 17 pieces
+    CHECK(touching > 1000);                // the comparison saw contacts
+    CHECK(with_few_pieces > 10 * listed);  // and most listed discs try only a few of the 17 pieces
 }
 
 TEST_CASE("The rigid lists hold exactly the discs near each surface, in disc order, on any number of threads") {

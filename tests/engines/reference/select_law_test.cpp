@@ -19,8 +19,7 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 }  // namespace
 
 TEST_CASE("the branch-free law gives the readable law's numbers in every case", "[law][reference]") {
-    const Scenario s =
-        load_scenario(std::string(SOILBIN_SOURCE_DIR) + "/scenarios/paper/two-curved-shanks.toml");
+    const Scenario s = load_scenario(std::string(SOILBIN_SOURCE_DIR) + "/scenarios/paper/two-curved-shanks.toml");
     const bonds::NormalJoints joints = GENERATE(bonds::NormalJoints::fig5, bonds::NormalJoints::linear);
     bonds::LawParams law = soil_law(s);
     law.joints = joints;
@@ -32,11 +31,11 @@ TEST_CASE("the branch-free law gives the readable law's numbers in every case", 
     // Overlaps from well beyond the tensile limit (eq. 1) to deep compression;
     // springs and slips that stay inside eqs. 5, 6 and 10 and that break them;
     // normal speeds at which the dashpot outweighs the spring and does not.
-    const double deltas[] = {-2.0 * tensile_limit_m, -1.0001 * tensile_limit_m, -0.5 * tensile_limit_m, -1e-9,
-                             -0.0,  0.0, 1e-9, 1e-5, 2e-4};
+    const double deltas[] = {
+        -2.0 * tensile_limit_m, -1.0001 * tensile_limit_m, -0.5 * tensile_limit_m, -1e-9, -0.0, 0.0, 1e-9, 1e-5, 2e-4};
     const double cohesion_spring_m_per_s = law.cohesion_N / (law.ks_N_per_m * dt);
-    const double slips[] = {0.0, 1e-3, -1e-3, 0.3 * cohesion_spring_m_per_s, -1.5 * cohesion_spring_m_per_s,
-                            4.0 * cohesion_spring_m_per_s};
+    const double slips[] = {
+        0.0, 1e-3, -1e-3, 0.3 * cohesion_spring_m_per_s, -1.5 * cohesion_spring_m_per_s, 4.0 * cohesion_spring_m_per_s};
     const double springs[] = {0.0, -0.0, 0.4 * law.cohesion_N, -0.9 * law.cohesion_N, 3.0 * law.cohesion_N};
     const double normal_speeds[] = {0.0, 0.05, -0.2};
 
@@ -55,8 +54,8 @@ TEST_CASE("the branch-free law gives the readable law's numbers in every case", 
                         const bonds::PairForce want = bonds::pair_force(law, k, dt, es, intact);
                         const reference::SelectedForce got =
                             reference::select_pair_force(law, delta, sum_r, vn, vt, dt, es0, bonded);
-                        INFO("joints " << (fig5 ? "fig5" : "linear") << " delta " << delta << " vt " << vt
-                                       << " es " << es0 << " vn " << vn << " bonded " << bonded);
+                        INFO("joints " << (fig5 ? "fig5" : "linear") << " delta " << delta << " vt " << vt << " es "
+                                       << es0 << " vn " << vn << " bonded " << bonded);
                         CHECK(same_bits(got.fn_N, want.fn_N));
                         CHECK(same_bits(got.fs_N, want.fs_N));
                         CHECK(same_bits(got.cn_Ns_per_m, want.cn_Ns_per_m));
@@ -70,9 +69,12 @@ TEST_CASE("the branch-free law gives the readable law's numbers in every case", 
                                                        want.failed == bonds::FailureMode::shear_compression
                                                  : delta > 0.0;
                         if (acts && want.fn_N == 0.0 && want.cn_Ns_per_m == 0.0) {
-                            if (!bonded) ++held_contact;
-                            else if (delta > 0.0) ++held_bond_compression;
-                            else ++held_bond_tension;
+                            if (!bonded)
+                                ++held_contact;
+                            else if (delta > 0.0)
+                                ++held_bond_compression;
+                            else
+                                ++held_bond_tension;
                         }
                     }
     // The grid reaches every branch of the readable law.
