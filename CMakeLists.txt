@@ -70,6 +70,7 @@ add_library(soilbin_core STATIC
   src/engines/make_engine.cpp
   src/engines/box2d/box2d_engine.cpp
   src/engines/common/disc_loads.cpp
+  src/engines/common/close_pairs.cpp
   src/simulation/grow_bed.cpp
   src/simulation/prepare_packing.cpp
   src/simulation/shared_bed.cpp
@@ -271,6 +272,7 @@ if(SOILBIN_TESTS)
     tests/viewer/view_page_test.cpp
     tests/docs/cited_paths_test.cpp
     tests/simulation/shared_bed_test.cpp
+    tests/simulation/prepare_on_engines_test.cpp
     tests/sweep/sweep_plan_test.cpp
     tests/sweep/sweep_stats_test.cpp
     tests/sweep/sweep_command_test.cpp

@@ -3,14 +3,34 @@
 // time step. Engines differ only in how they find contacts and integrate; the
 // contact and bond law is the same code (bonds/).
 #include <memory>
+#include <optional>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "engines/common/close_pairs.hpp"
 #include "scenario/scenario.hpp"
 #include "state/world.hpp"
 
 namespace soilbin {
+
+// How the steps run where they differ from the scenario's run: the bed's
+// preparation (simulation/prepare_packing.cpp) grows, relaxes and settles it
+// under other gravity, damping to ground and friction, with the tools held.
+struct StepControls {
+    double gravity_m_per_s2 = 9.81;
+    double global_damping_per_s = 0.0;           // viscous damping to ground, 1/s
+    bool tools_frozen = false;                   // tools stay at their pose, and the clock stands
+    std::optional<double> uniform_friction_deg;  // one friction angle for every contact (discs, walls, tools)
+    // The scenario's own: its run's gravity and damping, moving tools, its friction angles.
+    static StepControls of_run(const Scenario& scenario) {
+        StepControls c;
+        c.gravity_m_per_s2 = scenario.run.gravity_m_per_s2;
+        c.global_damping_per_s = scenario.run.global_damping_per_s;
+        return c;
+    }
+};
 
 class Engine {
 public:
@@ -28,6 +48,16 @@ public:
     virtual void keep_disc_loads(bool keep) { (void)keep; }
     // Engine-specific facts for summary.json (e.g. neighbour-list rebuilds).
     virtual nlohmann::json details() const { return nlohmann::json::object(); }
+
+    // What the bed's preparation needs of an engine: other controls for the
+    // steps from now on (the scenario's own until told), the springs its
+    // contacts hold (so that bonds installed on them keep theirs:
+    // install_bonds, engines/common/close_pairs.hpp), and the World handed
+    // back with each bond's spring written into the bond table (the engine is
+    // not stepped afterwards).
+    virtual void set_controls(const StepControls& controls) = 0;
+    virtual std::vector<PairSpring> pair_springs() const = 0;
+    virtual World take_world() = 0;
 };
 
 // The engines this build knows: "reference" (the fast DEM kernel), "plain"

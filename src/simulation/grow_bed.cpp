@@ -4,7 +4,8 @@
 #include <cmath>
 #include <memory>
 
-#include "engines/reference/reference_engine.hpp"
+#include "engines/common/close_pairs.hpp"
+#include "engines/engine.hpp"
 
 namespace soilbin {
 
@@ -32,18 +33,20 @@ void set_radii(Discs& d, const PackingSettings& p, double ratio) {
 
 // An engine on `world` as growth steps it: no gravity, the settling
 // friction, the growth's dashpot, no tools moving.
-std::unique_ptr<reference::ReferenceEngine> growth_engine(const Scenario& s, World world) {
-    auto engine = std::make_unique<reference::ReferenceEngine>(s, std::move(world));
-    engine->set_gravity_m_per_s2(0.0);
-    engine->set_global_damping_per_s(kGrowthDamping_steps / s.run.dt_s);
-    engine->set_uniform_friction_deg(s.packing.settle_friction_deg);
-    engine->set_tools_frozen(true);
+std::unique_ptr<Engine> growth_engine(const Scenario& s, World world, std::string_view engine_name) {
+    std::unique_ptr<Engine> engine = make_engine(engine_name, s, std::move(world));
+    StepControls growth;
+    growth.gravity_m_per_s2 = 0.0;
+    growth.global_damping_per_s = kGrowthDamping_steps / s.run.dt_s;
+    growth.uniform_friction_deg = s.packing.settle_friction_deg;
+    growth.tools_frozen = true;
+    engine->set_controls(growth);
     return engine;
 }
 
 }  // namespace
 
-World grow_bed(const Scenario& s, World world, std::int64_t& steps, Progress& progress) {
+World grow_bed(const Scenario& s, World world, std::string_view engine_name, std::int64_t& steps, Progress& progress) {
     const PackingSettings& p = s.packing;
     const double start = p.grow_start_ratio;
     const int stages = std::max(1, static_cast<int>(std::ceil((1.0 - start) / kStageGrowth)));
@@ -51,7 +54,7 @@ World grow_bed(const Scenario& s, World world, std::int64_t& steps, Progress& pr
     const std::int64_t steps_per_stage = std::max<std::int64_t>(1, total_steps / stages);
     for (int stage = 1; stage <= stages; ++stage) {
         set_radii(world.discs, p, start + (1.0 - start) * stage / stages);
-        const auto engine = growth_engine(s, std::move(world));
+        const auto engine = growth_engine(s, std::move(world), engine_name);
         for (std::int64_t k = 0; k < steps_per_stage; ++k) {
             engine->step();
             ++steps;
@@ -63,11 +66,11 @@ World grow_bed(const Scenario& s, World world, std::int64_t& steps, Progress& pr
     // At full size, the last stage's overlaps are let out before gravity acts
     // (so that no disc is shot out by a spring loaded at rest): until none is
     // over 10 um, or for as long again as the growth took.
-    const auto engine = growth_engine(s, std::move(world));
+    const auto engine = growth_engine(s, std::move(world), engine_name);
     constexpr double kRelaxedOverlap_m = 1e-5;
     constexpr int kCheckEvery = 20;
     for (std::int64_t k = 0; k < stages * steps_per_stage; ++k) {
-        if (k % kCheckEvery == 0 && engine->max_overlap_m() <= kRelaxedOverlap_m) break;
+        if (k % kCheckEvery == 0 && max_overlap_m(engine->world().discs) <= kRelaxedOverlap_m) break;
         engine->step();
         ++steps;
         progress.update("grow", steps * s.run.dt_s, 2 * stages * steps_per_stage * s.run.dt_s, steps, engine->world());

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engines/reference/reference_engine.hpp"
+#include "engines/common/close_pairs.hpp"
+#include "engines/engine.hpp"
 #include "packing/packing.hpp"
 #include "packing/strip_order.hpp"
 #include "scenario/toml_reader.hpp"
@@ -13,8 +14,6 @@ namespace soilbin {
 
 namespace {
 
-using reference::ReferenceEngine;
-
 // Lattice overlaps (two large discs on a lattice finer than their diameter)
 // are pushed apart without gravity and with heavy damping before the bed is
 // allowed to fall, so that no disc is shot out by a spring loaded at rest.
@@ -22,25 +21,36 @@ using reference::ReferenceEngine;
 // of the bed puts on a contact near the floor (0.4 m of discs: ~15 N).
 constexpr double kRelaxedOverlap_m = 1e-5;
 
-void relax_overlaps(ReferenceEngine& engine, const Scenario& s, PackingReport& report, Progress& progress) {
-    engine.set_gravity_m_per_s2(0.0);
-    engine.set_global_damping_per_s(0.5 / s.run.dt_s);
+// The controls of settling: gravity, the tools held, the given friction for all or the scenario's own.
+StepControls settling(const Scenario& s, double damping_per_s, std::optional<double> friction_deg) {
+    StepControls c = StepControls::of_run(s);
+    c.global_damping_per_s = damping_per_s;
+    c.tools_frozen = true;
+    c.uniform_friction_deg = friction_deg;
+    return c;
+}
+
+void relax_overlaps(Engine& engine, const Scenario& s, PackingReport& report, Progress& progress) {
+    StepControls relax = settling(s, 0.5 / s.run.dt_s, std::nullopt);
+    relax.gravity_m_per_s2 = 0.0;
+    engine.set_controls(relax);
     const int max_steps = 20000, check_every = 20;
-    for (int k = 0; k < max_steps && (k % check_every != 0 || engine.max_overlap_m() > kRelaxedOverlap_m); ++k) {
+    for (int k = 0; k < max_steps && (k % check_every != 0 || max_overlap_m(engine.world().discs) > kRelaxedOverlap_m);
+         ++k) {
         engine.step();
         ++report.relax_steps;
         progress.update("relax", k * s.run.dt_s, max_steps * s.run.dt_s, k, engine.world());
     }
-    engine.set_gravity_m_per_s2(s.run.gravity_m_per_s2);
 }
 
 // Steps with damping to ground until the mean kinetic energy falls below the
 // threshold (checked after a quarter of the allowed time, so that a bed at
 // rest before it starts falling is not mistaken for a settled one). Returns
 // whether it did.
-bool settle(ReferenceEngine& engine, const Scenario& s, double max_time_s, PackingReport& report, Progress& progress) {
+bool settle(Engine& engine, const Scenario& s, double max_time_s, std::optional<double> friction_deg,
+            PackingReport& report, Progress& progress) {
     const PackingSettings& p = s.packing;
-    engine.set_global_damping_per_s(p.settle_damping_per_s);
+    engine.set_controls(settling(s, p.settle_damping_per_s, friction_deg));
     const auto max_steps = static_cast<std::int64_t>(std::ceil(max_time_s / s.run.dt_s));
     const std::int64_t min_steps = max_steps / 4;
     const double n = static_cast<double>(std::max<std::size_t>(1, engine.world().discs.size()));
@@ -77,13 +87,14 @@ void come_to_rest(Discs& d) {
 
 }  // namespace
 
-PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
+PreparedPacking prepare_packing(const Scenario& s, Progress& progress, std::string_view engine_name) {
     PreparedPacking prepared;
     PackingReport& report = prepared.report;
     World world;
     world.discs = initial_packing(s);
     report.initial_discs = world.discs.size();
-    if (s.packing.kind == PackingKind::grown) world = grow_bed(s, std::move(world), report.grow_steps, progress);
+    if (s.packing.kind == PackingKind::grown)
+        world = grow_bed(s, std::move(world), engine_name, report.grow_steps, progress);
     const bool generated = s.packing.kind != PackingKind::file;
     // A generated bed is numbered strip by strip (packing/strip_order.hpp),
     // and again once it has settled; a file's discs keep the file's order.
@@ -93,9 +104,9 @@ PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
     // beside a shank could not level with the rest.
     if (!generated) world.tools = tools_at_start(s);
 
-    auto engine = std::make_unique<ReferenceEngine>(s, std::move(world));
-    engine->set_tools_frozen(true);
-    report.initial_max_overlap_m = engine->max_overlap_m();
+    report.initial_max_overlap_m = max_overlap_m(world.discs);
+    std::unique_ptr<Engine> engine = make_engine(engine_name, s, std::move(world));
+    engine->set_controls(settling(s, s.packing.settle_damping_per_s, std::nullopt));
     if (generated) {
         // A grown bed is relaxed as it grows; a lattice's overlaps (two large
         // discs side by side) are pushed apart here.
@@ -103,18 +114,16 @@ PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
         // Deposit with the settling friction (dense), then cut the tools in
         // and settle to rest with the scenario's own friction, which also
         // stops the bed sloshing.
-        engine->set_uniform_friction_deg(s.packing.settle_friction_deg);
-        settle(*engine, s, s.packing.settle_s, report, progress);
+        settle(*engine, s, s.packing.settle_s, s.packing.settle_friction_deg, report, progress);
         world = engine->take_world();
         report.trimmed_discs = trim_to_surface(world.discs);
         world.tools = tools_at_start(s);
         report.carved_discs = remove_discs_in_tools(world.discs, world.tools);
         order_in_strips(world.discs, strip_width_m(world.discs));
-        engine = std::make_unique<ReferenceEngine>(s, std::move(world));
-        engine->set_tools_frozen(true);
-        report.settled = settle(*engine, s, 0.5 * s.packing.settle_s, report, progress);
+        engine = make_engine(engine_name, s, std::move(world));
+        report.settled = settle(*engine, s, 0.5 * s.packing.settle_s, std::nullopt, report, progress);
     } else if (s.packing.settle_s > 0.0) {
-        report.settled = settle(*engine, s, s.packing.settle_s, report, progress);
+        report.settled = settle(*engine, s, s.packing.settle_s, std::nullopt, report, progress);
     } else {
         report.settled = true;  // nothing asked to settle: the file's bed is taken as it is
     }
@@ -126,10 +135,10 @@ PreparedPacking prepare_packing(const Scenario& s, Progress& progress) {
                          number_text(report.ke_per_disc_at_bonding_J) +
                          " J per disc against packing.settle_ke_per_disc_J = " +
                          number_text(s.packing.settle_ke_per_disc_J) + " J (raise packing.settle_s)");
-    report.bonds_installed = engine->install_bonds();
-
+    const std::vector<PairSpring> springs = engine->pair_springs();
     prepared.world = engine->take_world();
     World& w = prepared.world;
+    report.bonds_installed = install_bonds(w, springs);
     come_to_rest(w.discs);
     w.tools = tools_at_start(s);
     w.time_s = 0.0;

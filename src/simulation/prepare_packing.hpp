@@ -2,8 +2,12 @@
 // From a scenario to the bonded bed a run starts from (sections 2.2-2.3):
 // initial packing (a grown bed's radii grown to full size), overlaps relaxed, deposited under gravity with bonds off
 // and without the tools, trimmed to the surface y = 0, the tools cut in,
-// settled again, then the special cycle joins every touching pair. Done by the reference kernel for every engine, so
-// that both engines start from the same packing and the same bonds.
+// settled again, then the special cycle joins every touching pair. Done on a
+// DEM engine through the Engine interface (the reference kernel unless told;
+// the plain engine gives the same bits) for every run's engine, so that all
+// start from the same packing and the same bonds.
+#include <string_view>
+
 #include "observers/progress.hpp"
 #include "scenario/scenario.hpp"
 #include "state/world.hpp"
@@ -32,6 +36,6 @@ struct PreparedPacking {
     PackingReport report;
 };
 
-PreparedPacking prepare_packing(const Scenario& scenario, Progress& progress);
+PreparedPacking prepare_packing(const Scenario& scenario, Progress& progress, std::string_view engine = "reference");
 
 }  // namespace soilbin

@@ -1,7 +1,8 @@
 // The micro cases of section 2.4 on a whole engine: a pair or a handful of
 // discs, driven by prescribed velocities, against numbers worked by hand from
-// the paper's equations. Every engine is held to them: the reference kernel to
-// double precision, the Box2D hybrid to its float positions (kFloatTolerance).
+// the paper's equations. Every engine is held to them: the plain engine and the
+// reference kernel to double precision, the Box2D hybrid to its float
+// positions (kFloatTolerance).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -9,8 +10,8 @@
 #include <functional>
 #include <numbers>
 
+#include "engines/common/close_pairs.hpp"
 #include "engines/engine.hpp"
-#include "engines/reference/reference_engine.hpp"
 #include "support/paper_soil.hpp"
 
 using namespace soilbin;
@@ -24,10 +25,10 @@ constexpr double dt = 4.0e-5;
 // ~1e-9 m on overlaps of ~1e-5 m, a relative error of ~1e-4 in spring forces.
 constexpr double kFloatTolerance = 1e-3;
 
-double tolerance(const std::string& engine) { return engine == "reference" ? 1e-9 : kFloatTolerance; }
+double tolerance(const std::string& engine) { return engine != "box2d" ? 1e-9 : kFloatTolerance; }
 // Box2D's float positions drift by ~1e-8 m over a few hundred steps of a moving
 // disc 7 mm from its origin: k_np times that is 0.01 N.
-double force_margin_N(const std::string& engine) { return engine == "reference" ? 1e-9 : 1e-2; }
+double force_margin_N(const std::string& engine) { return engine != "box2d" ? 1e-9 : 1e-2; }
 
 using Prepare = std::function<void(World&)>;
 
@@ -42,9 +43,8 @@ std::unique_ptr<Engine> bonded_pair(const std::string& name, const Scenario& s, 
     testing::add_small_disc(w, {0.0, y});
     testing::add_small_disc(w, {2 * r - overlap_m, y});
     w.discs.prescribed = {1, 1};
-    reference::ReferenceEngine installer(s, std::move(w));
-    if (bond) REQUIRE(installer.install_bonds() == 1);
-    World bonded = installer.take_world();
+    if (bond) REQUIRE(install_bonds(w, {}) == 1);
+    World bonded = std::move(w);
     prepare(bonded);
     return make_engine(name, s, std::move(bonded));
 }
@@ -58,7 +58,7 @@ Prepare spin_both(double vt_m_per_s) {
 }  // namespace
 
 TEST_CASE("two bonded discs pulled apart break in tension at the step eq. 1 predicts", "[micro][tension]") {
-    const std::string name = GENERATE("reference", "box2d");
+    const std::string name = GENERATE("plain", "reference", "box2d");
     const bonds::NormalJoints joints = GENERATE(bonds::NormalJoints::fig5, bonds::NormalJoints::linear);
     const bool fig5 = joints == bonds::NormalJoints::fig5;
     const double tol = tolerance(name);
@@ -92,7 +92,7 @@ TEST_CASE("two bonded discs pulled apart break in tension at the step eq. 1 pred
 }
 
 TEST_CASE("a bonded pair sheared under compression fails at eq. 5, then carries eq. 9", "[micro][shear]") {
-    const std::string name = GENERATE("reference", "box2d");
+    const std::string name = GENERATE("plain", "reference", "box2d");
     const double tol = tolerance(name);
     const Scenario s = testing::paper_soil_scenario();
     const double overlap = 1e-5, vt = 0.01;
@@ -117,7 +117,7 @@ TEST_CASE("a bonded pair sheared under compression fails at eq. 5, then carries 
 }
 
 TEST_CASE("a bonded pair sheared under tension fails at eq. 6, then carries nothing", "[micro][shear]") {
-    const std::string name = GENERATE("reference", "box2d");
+    const std::string name = GENERATE("plain", "reference", "box2d");
     const Scenario s = testing::paper_soil_scenario();
     const double vt = 0.01;
     // Bonded while touching, then held at a 10 um gap: tension inside the eq. 1 limit.
@@ -138,7 +138,7 @@ TEST_CASE("a bonded pair sheared under tension fails at eq. 6, then carries noth
 }
 
 TEST_CASE("an unbonded pair slides at the friction limit of eq. 10", "[micro][friction]") {
-    const std::string name = GENERATE("reference", "box2d");
+    const std::string name = GENERATE("plain", "reference", "box2d");
     const Scenario s = testing::paper_soil_scenario();
     const double overlap = 2e-5, vt = 0.02;
     auto engine = bonded_pair(name, s, overlap, false, spin_both(vt));
@@ -152,7 +152,7 @@ TEST_CASE("an unbonded pair slides at the friction limit of eq. 10", "[micro][fr
 
 TEST_CASE("a bond installed on a sheared contact keeps its friction spring, handed to either engine",
           "[micro][friction][handover]") {
-    const std::string name = GENERATE("reference", "box2d");
+    const std::string name = GENERATE("plain", "reference", "box2d");
     const Scenario s = testing::paper_soil_scenario();
     const double overlap = 1e-5, vt = 0.01;  // the spring limit is 9 N tan(50.9 deg) = 11.07 N
     World w;
@@ -160,13 +160,16 @@ TEST_CASE("a bond installed on a sheared contact keeps its friction spring, hand
     testing::add_small_disc(w, {2 * r - overlap, -0.5 * s.bin.depth_m});
     w.discs.prescribed = {1, 1};
     spin_both(vt)(w);
-    reference::ReferenceEngine installer(s, std::move(w));
+    // Sheared on the plain engine (the model as written), then bonded on the spot.
+    const std::unique_ptr<Engine> shearing = make_engine("plain", s, std::move(w));
     const int steps = 100;
-    for (int k = 0; k < steps; ++k) installer.step();
+    for (int k = 0; k < steps; ++k) shearing->step();
     const double es_N = steps * 9e4 * vt * dt;  // eq. 4: 100 * 0.036 N, still sticking
-    REQUIRE(installer.install_bonds() == 1);
-    CHECK(installer.world().bonds.shear_spring_N(0) == Approx(es_N).epsilon(1e-9));
-    World bonded = installer.take_world();
+    const std::vector<PairSpring> springs = shearing->pair_springs();
+    REQUIRE(springs.size() == 1);
+    CHECK(springs[0].es_N == Approx(es_N).epsilon(1e-9));
+    World bonded = shearing->take_world();
+    REQUIRE(install_bonds(bonded, springs) == 1);
     CHECK(bonded.bonds.shear_spring_N(0) == Approx(es_N).epsilon(1e-9));
     bonded.discs.w_rad_per_s = {0.0, 0.0};  // no more slip: the spring alone acts, no dashpot
     auto engine = make_engine(name, s, std::move(bonded));
@@ -198,7 +201,7 @@ TEST_CASE("a disc dropped on the floor rebounds with a linear spring-dashpot's r
     // zeta = 1/sqrt(2) and e = exp(-pi) = 0.0432. A small dt makes the discrete
     // contact (about 18 steps at Table 2's dt) follow the continuous solution.
     // That is the law without Fig. 5's joint, which lets the dashpot pull while the disc leaves.
-    const std::string name = GENERATE("reference", "box2d");
+    const std::string name = GENERATE("plain", "reference", "box2d");
     Scenario s = testing::paper_soil_scenario();
     s.contact.joints = bonds::NormalJoints::linear;
     s.run.dt_s = 1e-6;
@@ -234,7 +237,7 @@ double clamped_restitution(double m_kg, double k_N_per_m, double eta_Ns_per_m) {
 
 TEST_CASE("a disc dropped on the floor rebounds with Fig. 5's restitution: the dashpot does not pull",
           "[micro][rebound][joints]") {
-    const std::string name = GENERATE("reference", "box2d");
+    const std::string name = GENERATE("plain", "reference", "box2d");
     Scenario s = testing::paper_soil_scenario();
     REQUIRE(s.contact.joints == bonds::NormalJoints::fig5);
     s.run.dt_s = 1e-6;
@@ -254,7 +257,7 @@ TEST_CASE("a disc dropped on the floor rebounds with Fig. 5's restitution: the d
 }
 
 TEST_CASE("a resting column of discs carries its own weight at each contact", "[micro][column]") {
-    const std::string name = GENERATE("reference", "box2d");
+    const std::string name = GENERATE("plain", "reference", "box2d");
     Scenario s = testing::paper_soil_scenario();
     s.run.gravity_m_per_s2 = 9.81;
     s.run.global_damping_per_s = 50.0;  // only to reach rest sooner
@@ -266,7 +269,7 @@ TEST_CASE("a resting column of discs carries its own weight at each contact", "[
     for (int k = 0; k < 5000; ++k) engine->step();
     const Discs& d = engine->world().discs;
     // Box2D's float positions resolve ~2e-9 m here, on overlaps of 2.5e-7 to 2.5e-6 m.
-    const double tol = name == "reference" ? 1e-6 : 2e-2;
+    const double tol = name != "box2d" ? 1e-6 : 2e-2;
     const double weight = 0.023 * 9.81;
     // At rest each spring carries the weight above it: k_np delta = (n - k) m g (eq. 2 with no dashpot).
     const double floor_overlap = r - (d.y_m[0] + s.bin.depth_m);

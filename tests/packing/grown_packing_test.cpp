@@ -62,7 +62,7 @@ TEST_CASE("growth brings every disc to its full radius and inertia, at rest and 
     w.discs = grown_start(s);
     Progress quiet(false);
     std::int64_t steps = 0;
-    w = grow_bed(s, std::move(w), steps, quiet);
+    w = grow_bed(s, std::move(w), "reference", steps, quiet);
     CHECK(steps > 0);
     double worst_overlap_m = 0.0;
     for (std::size_t k = 0; k < w.discs.size(); ++k) {

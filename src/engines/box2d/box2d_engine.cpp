@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 #include "geometry/rigid_surfaces.hpp"
 #include "motion/motion.hpp"
@@ -278,6 +279,40 @@ void Box2dEngine::sync_discs() {
         d.angle_rad[k] = body->GetAngle();
         d.w_rad_per_s[k] = body->GetAngularVelocity();
     }
+}
+
+void Box2dEngine::set_controls(const StepControls& controls) {
+    const StepControls run = StepControls::of_run(scenario_);
+    if (controls.gravity_m_per_s2 != run.gravity_m_per_s2 ||
+        controls.global_damping_per_s != run.global_damping_per_s || controls.tools_frozen ||
+        controls.uniform_friction_deg)
+        throw std::logic_error("the box2d engine steps runs only: beds are prepared on the reference or plain engine");
+}
+
+// A history is live if it was advanced on the last step taken.
+std::vector<PairSpring> Box2dEngine::pair_springs() const {
+    const auto live = [&](const History& h) { return h.step >= world_.step - 1 && h.es_N != 0.0; };
+    std::vector<PairSpring> springs;
+    for (std::size_t b = 0; b < bond_history_.size(); ++b) {
+        const auto bond = static_cast<std::int32_t>(b);
+        if (live(bond_history_[b]))
+            springs.push_back({world_.bonds.first(bond), world_.bonds.second(bond), bond_history_[b].es_N});
+    }
+    const auto n = static_cast<std::uint64_t>(world_.discs.size());
+    for (const auto& [key, h] : contact_history_)
+        if (live(h))
+            springs.push_back({static_cast<std::int32_t>(key / n), static_cast<std::int32_t>(key % n), h.es_N});
+    std::sort(springs.begin(), springs.end(),
+              [](const PairSpring& a, const PairSpring& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+    return springs;
+}
+
+World Box2dEngine::take_world() {
+    for (std::size_t b = 0; b < bond_history_.size(); ++b) {
+        const History& h = bond_history_[b];
+        world_.bonds.set_shear_spring_N(static_cast<std::int32_t>(b), h.step >= world_.step - 1 ? h.es_N : 0.0);
+    }
+    return std::move(world_);
 }
 
 nlohmann::json Box2dEngine::details() const {

@@ -27,6 +27,11 @@ public:
     World& world() override { return world_; }
     const World& world() const override { return world_; }
     nlohmann::json details() const override;
+    // Box2D steps the run alone: beds are prepared on the DEM engines, and
+    // any controls but the scenario's own are refused (std::logic_error).
+    void set_controls(const StepControls& controls) override;
+    std::vector<PairSpring> pair_springs() const override;
+    World take_world() override;
 
 private:
     // Contact histories are stamped with the step that last advanced them: a

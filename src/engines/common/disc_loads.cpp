@@ -60,6 +60,18 @@ std::vector<bonds::LawParams> tool_laws(const Scenario& scenario, const std::vec
     return laws;
 }
 
+ContactLaws contact_laws(const Scenario& scenario, const std::vector<Tool>& tools,
+                         std::optional<double> uniform_friction_deg) {
+    ContactLaws laws{soil_law(scenario), rigid_law(scenario, scenario.bin.wall_friction_deg),
+                     tool_laws(scenario, tools)};
+    if (uniform_friction_deg) {
+        const double tan_phi = rigid_law(scenario, *uniform_friction_deg).tan_phi;
+        laws.soil.tan_phi = laws.wall.tan_phi = tan_phi;
+        for (bonds::LawParams& law : laws.tools) law.tan_phi = tan_phi;
+    }
+    return laws;
+}
+
 void start_tool_velocities(World& world, double dt_s) {
     for (Tool& tool : world.tools)
         tool.velocity_m_per_s = motion_velocity_m_per_s(tool.settings.motion, world.time_s, dt_s);

@@ -4,6 +4,7 @@
 // the step turn each disc's load into its velocity increment (with the
 // per-disc implicit dashpot, bonds/implicit_damping.hpp). Engines differ only
 // in how they find the contacts and how they integrate positions.
+#include <optional>
 #include <vector>
 
 #include "bonds/contact_law.hpp"
@@ -145,6 +146,15 @@ private:
 
 // The law between a disc and each tool (the tool's friction, no cohesion).
 std::vector<bonds::LawParams> tool_laws(const Scenario& scenario, const std::vector<Tool>& tools);
+
+// The laws of every contact: disc-disc, disc-wall and disc-tool, with the
+// scenario's friction angles or, while a bed is prepared, one for all.
+struct ContactLaws {
+    bonds::LawParams soil, wall;
+    std::vector<bonds::LawParams> tools;
+};
+ContactLaws contact_laws(const Scenario& scenario, const std::vector<Tool>& tools,
+                         std::optional<double> uniform_friction_deg = std::nullopt);
 
 // The velocity increment of disc k over dt_s from its load (bonds/implicit_damping.hpp).
 inline bonds::VelocityIncrement velocity_increment(const Discs& d, std::size_t k, const LoadSum& s, double dt_s) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engines/common/close_pairs.hpp"
 #include "geometry/rigid_surfaces.hpp"
 #include "scenario/derived.hpp"
 
@@ -11,12 +12,12 @@ namespace soilbin::plain {
 PlainEngine::PlainEngine(const Scenario& scenario, World world)
     : scenario_(scenario),
       world_(std::move(world)),
+      controls_(StepControls::of_run(scenario)),
       soil_(soil_law(scenario)),
       wall_(rigid_law(scenario, scenario.bin.wall_friction_deg)),
       tool_law_(tool_laws(scenario, world_.tools)),
       loads_(scenario.contact.damping == DampingScheme::implicit_per_disc) {
     const Discs& d = world_.discs;
-    for (const double r : d.r_m) largest_radius_m_ = std::max(largest_radius_m_, r);
     for (std::size_t b = 0; b < world_.bonds.size(); ++b) {
         const auto bond = static_cast<std::int32_t>(b);
         const std::int32_t i = world_.bonds.first(bond), j = world_.bonds.second(bond);
@@ -35,7 +36,7 @@ void PlainEngine::step() {
     const std::size_t n = d.size();
     loads_.begin_step(d);
     clear_tool_loads(world_);
-    loads_.add_body_loads(d, scenario_.run.gravity_m_per_s2, scenario_.run.global_damping_per_s);
+    loads_.add_body_loads(d, controls_.gravity_m_per_s2, controls_.global_damping_per_s);
 
     // Pairs: a pair's spring lives on while it is non-zero (a pair apart has none).
     std::unordered_map<std::uint64_t, double> next_es;
@@ -96,41 +97,11 @@ void PlainEngine::step() {
     if (keeps_disc_loads_) loads_.publish(d);
     world_.touching_pairs = touching;
     world_.tool_contacts = tool_contacts;
-    advance_tools_and_clock(world_, dt, false);
+    advance_tools_and_clock(world_, dt, controls_.tools_frozen);
 }
 
 std::vector<std::vector<std::int32_t>> PlainEngine::candidate_pairs() const {
-    const Discs& d = world_.discs;
-    const std::size_t n = d.size();
-    const double cell = 2.0 * largest_radius_m_;
-    auto cell_of = [&](std::size_t k) {
-        return std::pair<std::int64_t, std::int64_t>{static_cast<std::int64_t>(std::floor(d.x_m[k] / cell)),
-                                                     static_cast<std::int64_t>(std::floor(d.y_m[k] / cell))};
-    };
-    auto cell_key = [](std::int64_t cx, std::int64_t cy) {
-        return static_cast<std::uint64_t>(cx + (std::int64_t{1} << 31)) << 32 |
-               static_cast<std::uint32_t>(cy + (std::int64_t{1} << 31));
-    };
-    std::unordered_map<std::uint64_t, std::vector<std::int32_t>> cells;
-    std::vector<bool> placed(n, false);
-    for (std::size_t k = 0; k < n; ++k) {
-        if (!std::isfinite(d.x_m[k]) || !std::isfinite(d.y_m[k])) continue;  // lost: touches nothing
-        const auto [cx, cy] = cell_of(k);
-        cells[cell_key(cx, cy)].push_back(static_cast<std::int32_t>(k));
-        placed[k] = true;
-    }
-    std::vector<std::vector<std::int32_t>> pairs(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        if (!placed[k]) continue;
-        const auto [cx, cy] = cell_of(k);
-        for (std::int64_t y = cy - 1; y <= cy + 1; ++y)
-            for (std::int64_t x = cx - 1; x <= cx + 1; ++x) {
-                const auto found = cells.find(cell_key(x, y));
-                if (found == cells.end()) continue;
-                for (const std::int32_t j : found->second)
-                    if (static_cast<std::size_t>(j) > k) pairs[k].push_back(j);
-            }
-    }
+    std::vector<std::vector<std::int32_t>> pairs = close_pairs_above(world_.discs);
     for (const auto& [pair, bond] : bond_of_)
         if (world_.bonds.intact(bond)) pairs[pair >> 32].push_back(static_cast<std::int32_t>(pair & 0xffffffffu));
     for (auto& js : pairs) {
@@ -138,6 +109,31 @@ std::vector<std::vector<std::int32_t>> PlainEngine::candidate_pairs() const {
         js.erase(std::unique(js.begin(), js.end()), js.end());
     }
     return pairs;
+}
+
+void PlainEngine::set_controls(const StepControls& controls) {
+    controls_ = controls;
+    ContactLaws laws = contact_laws(scenario_, world_.tools, controls.uniform_friction_deg);
+    soil_ = laws.soil;
+    wall_ = laws.wall;
+    tool_law_ = std::move(laws.tools);
+}
+
+std::vector<PairSpring> PlainEngine::pair_springs() const {
+    std::vector<PairSpring> springs;
+    for (const auto& [pair, es] : pair_es_)
+        springs.push_back({static_cast<std::int32_t>(pair >> 32), static_cast<std::int32_t>(pair & 0xffffffffu), es});
+    std::sort(springs.begin(), springs.end(),
+              [](const PairSpring& a, const PairSpring& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+    return springs;
+}
+
+World PlainEngine::take_world() {
+    for (const auto& [pair, bond] : bond_of_) {
+        const auto spring = pair_es_.find(pair);
+        world_.bonds.set_shear_spring_N(bond, spring == pair_es_.end() ? 0.0 : spring->second);
+    }
+    return std::move(world_);
 }
 
 nlohmann::json PlainEngine::details() const {

@@ -31,11 +31,14 @@ public:
     const World& world() const override { return world_; }
     void keep_disc_loads(bool keep) override { keeps_disc_loads_ = keep; }
     nlohmann::json details() const override;
+    void set_controls(const StepControls& controls) override;
+    std::vector<PairSpring> pair_springs() const override;
+    World take_world() override;
 
 private:
-    // The pairs (i, j > i) that may act this step: those whose discs lie in
-    // the same or neighbouring cells, one largest diameter wide, and every
-    // intact bond's pair however far it has stretched; each i's j ascending.
+    // The pairs (i, j > i) that may act this step: those whose discs may touch
+    // (close_pairs_above) and every intact bond's pair however far it has
+    // stretched; each i's j ascending.
     std::vector<std::vector<std::int32_t>> candidate_pairs() const;
     static std::uint64_t key(std::int32_t i, std::int32_t j) {
         return static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j);
@@ -43,11 +46,11 @@ private:
 
     const Scenario& scenario_;
     World world_;
+    StepControls controls_;
     bonds::LawParams soil_, wall_;
     std::vector<bonds::LawParams> tool_law_;
     DiscLoads loads_;
     bool keeps_disc_loads_ = true;
-    double largest_radius_m_ = 0.0;
     std::unordered_map<std::uint64_t, std::int32_t> bond_of_;  // (i, j) -> its bond
     // The tangential spring e_s of each pair that has one (absent: zero), and of
     // each disc against each wall and each tool, [surface][disc].

@@ -55,25 +55,13 @@ ReferenceEngine::ReferenceEngine(const Scenario& scenario, World world)
       implicit_damping_(scenario.contact.damping == DampingScheme::implicit_per_disc),
       list_(skin_for(world_.discs), kActiveSkinShare * skin_for(world_.discs)),
       rigid_(skin_for(world_.discs)) {
-    restore_friction();
+    set_controls(StepControls::of_run(scenario));
     const std::size_t n = world_.discs.size();
     wall_es_.assign(kWallCount, std::vector<double>(n, 0.0));
     tool_es_.assign(world_.tools.size(), std::vector<double>(n, 0.0));
     start_tool_velocities(world_, dt_s_);
     update_neighbours(true);
     link_bonds_to_pairs();
-}
-
-void ReferenceEngine::set_uniform_friction_deg(double friction_deg) {
-    const double tan_phi = rigid_law(scenario_, friction_deg).tan_phi;
-    soil_.tan_phi = wall_.tan_phi = tan_phi;
-    for (bonds::LawParams& law : tool_law_) law.tan_phi = tan_phi;
-}
-
-void ReferenceEngine::restore_friction() {
-    soil_ = soil_law(scenario_);
-    wall_ = rigid_law(scenario_, scenario_.bin.wall_friction_deg);
-    tool_law_ = tool_laws(scenario_, world_.tools);
 }
 
 void ReferenceEngine::link_bonds_to_pairs() {
@@ -372,23 +360,22 @@ void ReferenceEngine::sum_tool_loads() {
     world_.tool_contacts = contacts;
 }
 
-std::size_t ReferenceEngine::install_bonds(double min_overlap_m) {
-    const Discs& d = world_.discs;
-    update_neighbours(true);
-    std::size_t installed = 0;
-    for (std::size_t p = 0; p < list_.pairs().size(); ++p) {
-        PairEntry& pair = list_.pairs()[p];
-        if (pair.bond >= 0) continue;
-        const double dist = length(d.position(pair.j) - d.position(pair.i));
-        if (d.r_m[pair.i] + d.r_m[pair.j] - dist > min_overlap_m) {
-            // The bond holds the friction the settled contact held: a bed
-            // bonded at rest stays at rest (a spring started at zero lets go).
-            pair.bond = world_.bonds.install(pair.i, pair.j, list_.springs_N()[p]);
-            list_.intact()[p] = 1;
-            ++installed;
-        }
-    }
-    return installed;
+void ReferenceEngine::set_controls(const StepControls& controls) {
+    gravity_m_per_s2_ = controls.gravity_m_per_s2;
+    global_damping_per_s_ = controls.global_damping_per_s;
+    tools_frozen_ = controls.tools_frozen;
+    ContactLaws laws = contact_laws(scenario_, world_.tools, controls.uniform_friction_deg);
+    soil_ = laws.soil;
+    wall_ = laws.wall;
+    tool_law_ = std::move(laws.tools);
+}
+
+std::vector<PairSpring> ReferenceEngine::pair_springs() const {
+    std::vector<PairSpring> springs;
+    for (std::size_t p = 0; p < list_.pairs().size(); ++p)
+        if (const double es = list_.springs_N()[p]; es != 0.0 || std::signbit(es))
+            springs.push_back({list_.pairs()[p].i, list_.pairs()[p].j, es});
+    return springs;
 }
 
 World ReferenceEngine::take_world() {
@@ -399,17 +386,6 @@ World ReferenceEngine::take_world() {
         if (const std::int32_t bond = list_.pairs()[p].bond; bond >= 0)
             table.set_shear_spring_N(bond, list_.springs_N()[p]);
     return std::move(world_);
-}
-
-double ReferenceEngine::max_overlap_m() {
-    const Discs& d = world_.discs;
-    update_neighbours();
-    double worst = 0.0;
-    for (const PairEntry& pair : list_.pairs()) {
-        const double dist = length(d.position(pair.j) - d.position(pair.i));
-        worst = std::max(worst, d.r_m[pair.i] + d.r_m[pair.j] - dist);
-    }
-    return worst;
 }
 
 nlohmann::json ReferenceEngine::details() const {

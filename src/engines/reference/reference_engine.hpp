@@ -44,26 +44,9 @@ public:
     // where not kept.
     void keep_disc_loads(bool keep) override { keeps_disc_loads_ = keep; }
 
-    // Settling controls (simulation/prepare_packing.cpp): viscous damping to
-    // ground, tools held at their starting pose, and gravity.
-    void set_global_damping_per_s(double gamma_per_s) { global_damping_per_s_ = gamma_per_s; }
-    void set_tools_frozen(bool frozen) { tools_frozen_ = frozen; }
-    void set_gravity_m_per_s2(double g) { gravity_m_per_s2_ = g; }
-    // One friction angle for every contact (discs, walls, tools) while settling;
-    // restore_friction() goes back to the scenario's angles.
-    void set_uniform_friction_deg(double friction_deg);
-    void restore_friction();
-
-    // The special cycle (section 2.3): joins every pair that overlaps by more
-    // than `min_overlap_m` (>= 0: such pairs touch, so they are all active
-    // pairs), each bond keeping the friction spring its contact held;
-    // returns the number of bonds installed.
-    std::size_t install_bonds(double min_overlap_m = 0.0);
-    // Largest disc-disc overlap right now, m.
-    double max_overlap_m();
-    // Hands the world over, with each bond's tangential spring written back
-    // into its table (the engine must not be stepped afterwards).
-    World take_world();
+    void set_controls(const StepControls& controls) override;
+    std::vector<PairSpring> pair_springs() const override;
+    World take_world() override;
 
 private:
     // A disc's contact with a tool this step, summed into the tool's load in disc order.

@@ -74,18 +74,22 @@ TEST_CASE("the plain and the fast engine write the same bytes on the shank demo"
 }
 
 // The paper's scenarios for their first 0.05 s (1,250 steps: the shanks are
-// in the soil and bonds have broken), without frames.
+// in the soil and bonds have broken), without frames, on a bed settled for
+// 0.1 s instead of up to 0.9 s: the bits are compared here, not the physics.
 TEST_CASE("the plain and the fast engine write the same bytes on the start of two-curved-shanks",
           "[plain][same-bits][paper]") {
-    require_same_bytes("paper/two-curved-shanks.toml", {"run.duration_s=0.05", "run.frames_every_s=0"});
+    require_same_bytes("paper/two-curved-shanks.toml",
+                       {"run.duration_s=0.05", "run.frames_every_s=0", "packing.settle_s=0.1"});
 }
 
 TEST_CASE("the plain and the fast engine write the same bytes on the start of center-chisel",
           "[plain][same-bits][paper]") {
-    require_same_bytes("paper/center-chisel.toml", {"run.duration_s=0.05", "run.frames_every_s=0"});
+    require_same_bytes("paper/center-chisel.toml",
+                       {"run.duration_s=0.05", "run.frames_every_s=0", "packing.settle_s=0.1"});
 }
 
 TEST_CASE("the plain and the fast engine write the same bytes on the start of curved-shanks-and-chisel",
           "[plain][same-bits][paper]") {
-    require_same_bytes("paper/curved-shanks-and-chisel.toml", {"run.duration_s=0.05", "run.frames_every_s=0"});
+    require_same_bytes("paper/curved-shanks-and-chisel.toml",
+                       {"run.duration_s=0.05", "run.frames_every_s=0", "packing.settle_s=0.1"});
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 
+#include "engines/common/close_pairs.hpp"
 #include "engines/reference/reference_engine.hpp"
 #include "metrics/failure_metrics.hpp"
 #include "metrics/metrics_input.hpp"
@@ -39,8 +40,8 @@ TEST_CASE("a mirror-symmetric bed under the paper's two shanks stays symmetric, 
         REQUIRE(it != at.end());
         mirror[k] = it->second;
     }
+    REQUIRE(install_bonds(w, {}) > 40000);
     reference::ReferenceEngine engine(s, std::move(w));
-    REQUIRE(engine.install_bonds() > 40000);
     const pictures::DiscPositions initial = metrics::disc_positions(engine.world().discs);
     for (int step = 0; step < 1000; ++step) engine.step();  // 40 ms: the first upstroke, 1,600 bonds broken
     const World& end = engine.world();

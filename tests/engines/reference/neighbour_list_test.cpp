@@ -124,7 +124,7 @@ TEST_CASE("a pair with an intact bond or a spring stays active however far apart
     list.springs_N()[std::size_t(active_index(far))] = 0.0;
     REQUIRE(refresh() == NeighbourList::Update::refreshed);
     CHECK(active_index(far) < 0);
-    // A bond installed on an active pair (as install_bonds does) survives refreshes and rebuilds.
+    // A bond installed on an active pair survives refreshes and rebuilds.
     const std::int32_t b = table.install(near.first, near.second);
     list.pairs()[std::size_t(active_index(near))].bond = b;
     list.intact()[std::size_t(active_index(near))] = 1;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engines/common/close_pairs.hpp"
 #include "engines/reference/reference_engine.hpp"
 #include "scenario/load_scenario.hpp"
 #include "simulation/prepare_packing.hpp"
@@ -26,8 +27,8 @@ double max_spin_after(DampingScheme scheme, int steps) {
         for (int col = 0; col < 12; ++col)
             testing::add_small_disc(w, {(col + 0.5 * (row % 2)) * spacing, row * spacing * std::sqrt(3.0) / 2});
     for (std::size_t k = 0; k < w.discs.size(); ++k) w.discs.w_rad_per_s[k] = (k % 2 ? 1e-3 : -1e-3);
+    REQUIRE(install_bonds(w, {}) > 300);
     reference::ReferenceEngine engine(s, std::move(w));
-    REQUIRE(engine.install_bonds() > 300);
     for (int k = 0; k < steps; ++k) engine.step();
     const auto& spin = engine.world().discs.w_rad_per_s;
     return std::fabs(
