@@ -286,7 +286,10 @@ if(SOILBIN_TESTS)
     SOILBIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SOILBIN_BINARY="$<TARGET_FILE:soilbin>")
   add_dependencies(soilbin_tests soilbin)
-  catch_discover_tests(soilbin_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # ctest -j runs tests side by side, each with its OpenMP team: threads that
+  # spin while they wait would take the cores from the other test's threads.
+  catch_discover_tests(soilbin_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
   # The layout of .clang-format, where clang-format 14 is installed (make deps installs it;
   # other versions lay some lines out otherwise).
   find_program(SOILBIN_CLANG_FORMAT NAMES clang-format-14)

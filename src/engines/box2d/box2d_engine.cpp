@@ -39,12 +39,10 @@ Box2dEngine::Box2dEngine(const Scenario& scenario, World world, const UnitScale&
     : scenario_(scenario),
       world_(std::move(world)),
       scale_(scale),
-      soil_(soil_law(scenario)),
-      wall_(rigid_law(scenario, scenario.bin.wall_friction_deg)),
+      laws_(contact_laws(scenario, world_.tools)),
       dt_s_(scenario.run.dt_s),
       loads_(scenario.contact.damping == DampingScheme::implicit_per_disc),
       listener_(std::make_unique<Listener>()) {
-    tool_law_ = tool_laws(scenario, world_.tools);
     start_tool_velocities(world_, dt_s_);
 
     const std::size_t n = world_.discs.size();
@@ -178,7 +176,7 @@ void Box2dEngine::add_bond_loads() {
     for (std::size_t b = 0; b < world_.bonds.size(); ++b) {
         if (!world_.bonds.intact(static_cast<std::int32_t>(b))) continue;
         bond_evaluated_step_[b] = world_.step;
-        loads_.add_disc_pair(soil_, world_.discs, world_.bonds, world_.bonds.first(b), world_.bonds.second(b),
+        loads_.add_disc_pair(laws_.soil, world_.discs, world_.bonds, world_.bonds.first(b), world_.bonds.second(b),
                              static_cast<std::int32_t>(b), history(bond_history_[b]), world_.time_s, dt_s_);
     }
 }
@@ -208,7 +206,7 @@ void Box2dEngine::add_contact_loads() {
                     continue;  // done in the bond pass (also if it broke there this step)
                 }
                 History& h = bond >= 0 ? bond_history_[bond] : contact_history_[i * n + j];
-                if (loads_.add_disc_pair(soil_, d, world_.bonds, i, j, bond, history(h), world_.time_s, dt_s_))
+                if (loads_.add_disc_pair(laws_.soil, d, world_.bonds, i, j, bond, history(h), world_.time_s, dt_s_))
                     ++touching;
                 else if (bond < 0)
                     contact_history_.erase(i * n + j);
@@ -219,7 +217,7 @@ void Box2dEngine::add_contact_loads() {
                 const SurfaceContact s = wall_surfaces(scenario_.bin, d.position(k))[w];
                 double& es = history(wall_history_[w][k]);
                 if (s.gap_m < d.r_m[k])
-                    loads_.add_rigid(wall_, d, k, s, Vec2{}, es, dt_s_);
+                    loads_.add_rigid(laws_.wall, d, k, s, Vec2{}, es, dt_s_);
                 else
                     es = 0.0;
                 break;
@@ -232,7 +230,7 @@ void Box2dEngine::add_contact_loads() {
                 double& es = history(tool_history_[t][k]);
                 const std::optional<SurfaceContact> s = tool_surface(tool, d.position(k), d.r_m[k]);
                 if (s) {
-                    loads_.add_tool_contact(tool_law_[t], d, k, tool, *s, es, dt_s_);
+                    loads_.add_tool_contact(laws_.tools[t], d, k, tool, *s, es, dt_s_);
                     ++tool_contacts;
                 } else {
                     es = 0.0;

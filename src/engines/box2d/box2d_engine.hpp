@@ -54,8 +54,7 @@ private:
     const Scenario& scenario_;
     World world_;
     UnitScale scale_;
-    bonds::LawParams soil_, wall_;
-    std::vector<bonds::LawParams> tool_law_;
+    ContactLaws laws_;  // disc-disc, disc-wall and disc-tool
     double dt_s_;
     DiscLoads loads_;
 

@@ -13,9 +13,7 @@ PlainEngine::PlainEngine(const Scenario& scenario, World world)
     : scenario_(scenario),
       world_(std::move(world)),
       controls_(StepControls::of_run(scenario)),
-      soil_(soil_law(scenario)),
-      wall_(rigid_law(scenario, scenario.bin.wall_friction_deg)),
-      tool_law_(tool_laws(scenario, world_.tools)),
+      laws_(contact_laws(scenario, world_.tools)),
       loads_(scenario.contact.damping == DampingScheme::implicit_per_disc) {
     const Discs& d = world_.discs;
     for (std::size_t b = 0; b < world_.bonds.size(); ++b) {
@@ -49,8 +47,8 @@ void PlainEngine::step() {
             const auto bond = bond_of_.find(pair);
             const auto spring = pair_es_.find(pair);
             double es = spring == pair_es_.end() ? 0.0 : spring->second;
-            touching += loads_.add_disc_pair(soil_, d, world_.bonds, i, j, bond == bond_of_.end() ? -1 : bond->second,
-                                             es, world_.time_s, dt);
+            touching += loads_.add_disc_pair(laws_.soil, d, world_.bonds, i, j,
+                                             bond == bond_of_.end() ? -1 : bond->second, es, world_.time_s, dt);
             if (es != 0.0 || std::signbit(es)) next_es.emplace(pair, es);
         }
     }
@@ -63,7 +61,7 @@ void PlainEngine::step() {
             if (walls[w].gap_m >= d.r_m[k])
                 wall_es_[w][k] = 0.0;
             else
-                loads_.add_rigid(wall_, d, k, walls[w], Vec2{}, wall_es_[w][k], dt);
+                loads_.add_rigid(laws_.wall, d, k, walls[w], Vec2{}, wall_es_[w][k], dt);
         }
     }
     std::size_t tool_contacts = 0;
@@ -77,7 +75,7 @@ void PlainEngine::step() {
                 tool_es_[t][k] = 0.0;
                 continue;
             }
-            loads_.add_tool_contact(tool_law_[t], d, k, tool, *c, tool_es_[t][k], dt);
+            loads_.add_tool_contact(laws_.tools[t], d, k, tool, *c, tool_es_[t][k], dt);
             ++tool_contacts;
         }
     }
@@ -113,10 +111,7 @@ std::vector<std::vector<std::int32_t>> PlainEngine::candidate_pairs() const {
 
 void PlainEngine::set_controls(const StepControls& controls) {
     controls_ = controls;
-    ContactLaws laws = contact_laws(scenario_, world_.tools, controls.uniform_friction_deg);
-    soil_ = laws.soil;
-    wall_ = laws.wall;
-    tool_law_ = std::move(laws.tools);
+    laws_ = contact_laws(scenario_, world_.tools, controls.uniform_friction_deg);
 }
 
 std::vector<PairSpring> PlainEngine::pair_springs() const {

@@ -47,8 +47,7 @@ private:
     const Scenario& scenario_;
     World world_;
     StepControls controls_;
-    bonds::LawParams soil_, wall_;
-    std::vector<bonds::LawParams> tool_law_;
+    ContactLaws laws_;  // disc-disc, disc-wall and disc-tool
     DiscLoads loads_;
     bool keeps_disc_loads_ = true;
     std::unordered_map<std::uint64_t, std::int32_t> bond_of_;  // (i, j) -> its bond

@@ -47,8 +47,7 @@ constexpr double kActiveSkinShare = 0.1;
 ReferenceEngine::ReferenceEngine(const Scenario& scenario, World world)
     : scenario_(scenario),
       world_(std::move(world)),
-      soil_(soil_law(scenario)),
-      wall_(rigid_law(scenario, scenario.bin.wall_friction_deg)),
+      laws_(contact_laws(scenario, world_.tools)),
       dt_s_(scenario.run.dt_s),
       gravity_m_per_s2_(scenario.run.gravity_m_per_s2),
       global_damping_per_s_(scenario.run.global_damping_per_s),
@@ -196,7 +195,7 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
         }
         open_up_to(block_end + span);
         const std::size_t block_pair = list_.first_pair(block), end_pair = list_.first_pair(block_end);
-        evaluate_pair_block(soil_, dt_s_, records, list_.intact().data(), list_, block_pair, end_pair, end,
+        evaluate_pair_block(laws_.soil, dt_s_, records, list_.intact().data(), list_, block_pair, end_pair, end,
                             thread + 1 < team ? kept : nullptr, ring, results);
         tally_block_pairs(block_pair, end_pair, results, tally);
         open_block_loads(d, block, block_end, gravity_m_per_s2_, global_damping_per_s_, loads);
@@ -231,7 +230,7 @@ void ReferenceEngine::tally_block_pairs(std::size_t block_pair, std::size_t end_
 void ReferenceEngine::keep_pairs(const std::int32_t* pairs, std::size_t m, PairBlock& results, PairRing& ring,
                                  ThreadTally& tally) {
     if (m == 0) return;
-    evaluate_listed_pairs(soil_, dt_s_, world_.discs, list_.intact().data(), list_, pairs, m, results);
+    evaluate_listed_pairs(laws_.soil, dt_s_, world_.discs, list_.intact().data(), list_, pairs, m, results);
     tally.touching_pairs += static_cast<std::size_t>(results.touching_pairs);
     std::vector<double>* kept[kPairFields] = {&kept_.nx,   &kept_.ny,          &kept_.fn_N,
                                               &kept_.fs_N, &kept_.cn_Ns_per_m, &kept_.cs_Ns_per_m};
@@ -271,7 +270,7 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
                 continue;
             }
             const ContactOutcome c =
-                evaluate_rigid_contact(wall_, d.velocity(k), d.w_rad_per_s[k], r, walls[w], Vec2{}, es, dt_s_);
+                evaluate_rigid_contact(laws_.wall, d.velocity(k), d.w_rad_per_s[k], r, walls[w], Vec2{}, es, dt_s_);
             add_rigid_outcome(sum, implicit_damping_, c, r);
         }
     }
@@ -289,7 +288,7 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
             tool_es_[t][k] = 0.0;
             continue;
         }
-        const ContactOutcome o = evaluate_rigid_contact(tool_law_[t], d.velocity(k), d.w_rad_per_s[k], r, *s,
+        const ContactOutcome o = evaluate_rigid_contact(laws_.tools[t], d.velocity(k), d.w_rad_per_s[k], r, *s,
                                                         tool.velocity_m_per_s, tool_es_[t][k], dt_s_);
         add_rigid_outcome(sum, implicit_damping_, o, r);
         share = {tool_reaction(c, r, *s, o.load, tool.offset_m), 1};
@@ -364,10 +363,7 @@ void ReferenceEngine::set_controls(const StepControls& controls) {
     gravity_m_per_s2_ = controls.gravity_m_per_s2;
     global_damping_per_s_ = controls.global_damping_per_s;
     tools_frozen_ = controls.tools_frozen;
-    ContactLaws laws = contact_laws(scenario_, world_.tools, controls.uniform_friction_deg);
-    soil_ = laws.soil;
-    wall_ = laws.wall;
-    tool_law_ = std::move(laws.tools);
+    laws_ = contact_laws(scenario_, world_.tools, controls.uniform_friction_deg);
 }
 
 std::vector<PairSpring> ReferenceEngine::pair_springs() const {

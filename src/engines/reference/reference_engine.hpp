@@ -75,8 +75,7 @@ private:
 
     const Scenario& scenario_;
     World world_;
-    bonds::LawParams soil_, wall_;
-    std::vector<bonds::LawParams> tool_law_;
+    ContactLaws laws_;  // disc-disc, disc-wall and disc-tool
     double dt_s_;
     double gravity_m_per_s2_;
     double global_damping_per_s_;
