@@ -52,19 +52,23 @@ void get(std::ifstream& in, std::vector<T>& v) {
 
 // Every per-disc array, then the bonds' discs, in one order for both directions.
 template <class Stream, class Each>
-void each_array(Discs& d, std::vector<std::int32_t>& bond_i, std::vector<std::int32_t>& bond_j, Stream& s, Each each) {
+void each_array(Discs& d, std::vector<std::int32_t>& bond_i, std::vector<std::int32_t>& bond_j,
+                std::vector<double>& bond_es_N, Stream& s, Each each) {
     d.for_each_array([&](auto& v) { each(s, v); });
     each(s, bond_i);
     each(s, bond_j);
+    each(s, bond_es_N);  // each bond's friction spring: the bed settled and the bed read step alike
 }
 
 World settled_bed(const Scenario& scenario, const std::string& bed_file) {
     World world;
     std::vector<std::int32_t> bond_i, bond_j;
+    std::vector<double> bond_es_N;
     if (std::ifstream in{bed_file, std::ios::binary}; !bed_file.empty() && in) {
-        each_array(world.discs, bond_i, bond_j, in, [](std::ifstream& s, auto& v) { get(s, v); });
-        if (!in) throw std::runtime_error(bed_file + ": not a whole bed; delete it to settle again");
-        for (std::size_t b = 0; b < bond_i.size(); ++b) world.bonds.install(bond_i[b], bond_j[b]);
+        each_array(world.discs, bond_i, bond_j, bond_es_N, in, [](std::ifstream& s, auto& v) { get(s, v); });
+        if (!in || bond_es_N.size() != bond_i.size())
+            throw std::runtime_error(bed_file + ": not a whole bed; delete it to settle again");
+        for (std::size_t b = 0; b < bond_i.size(); ++b) world.bonds.install(bond_i[b], bond_j[b], bond_es_N[b]);
         world.tools = tools_at_start(scenario);
         return world;
     }
@@ -74,9 +78,10 @@ World settled_bed(const Scenario& scenario, const std::string& bed_file) {
         for (std::size_t b = 0; b < world.bonds.size(); ++b) {
             bond_i.push_back(world.bonds.first(static_cast<std::int32_t>(b)));
             bond_j.push_back(world.bonds.second(static_cast<std::int32_t>(b)));
+            bond_es_N.push_back(world.bonds.shear_spring_N(static_cast<std::int32_t>(b)));
         }
         std::ofstream out{bed_file, std::ios::binary};
-        each_array(world.discs, bond_i, bond_j, out, [](std::ofstream& s, auto& v) { put(s, v); });
+        each_array(world.discs, bond_i, bond_j, bond_es_N, out, [](std::ofstream& s, auto& v) { put(s, v); });
         if (!out) throw std::runtime_error("cannot write " + bed_file);
     }
     return world;

@@ -32,11 +32,13 @@ void PlainEngine::step() {
     Discs& d = world_.discs;
     const double dt = scenario_.run.dt_s;
     const std::size_t n = d.size();
+    // 1. Body loads: gravity, and damping to ground while a bed is prepared.
     loads_.begin_step(d);
     clear_tool_loads(world_);
     loads_.add_body_loads(d, controls_.gravity_m_per_s2, controls_.global_damping_per_s);
 
-    // Pairs: a pair's spring lives on while it is non-zero (a pair apart has none).
+    // 2. Pairs, bonded or touching, through the law (eqs. 1-10); a pair's
+    //    tangential spring lives on while it is not zero (a pair apart has none).
     std::unordered_map<std::uint64_t, double> next_es;
     std::size_t touching = 0;
     const std::vector<std::vector<std::int32_t>> pairs = candidate_pairs();
@@ -54,7 +56,8 @@ void PlainEngine::step() {
     }
     pair_es_.swap(next_es);
 
-    // Walls, then tools; a surface the disc does not reach clears its spring.
+    // 3. Walls, then tools, as frictional contacts (eqs. 2, 4, 10); a surface
+    //    the disc does not reach clears its spring.
     for (std::size_t k = 0; k < n; ++k) {
         const auto walls = wall_surfaces(scenario_.bin, d.position(k));
         for (int w = 0; w < kWallCount; ++w) {
@@ -80,7 +83,8 @@ void PlainEngine::step() {
         }
     }
 
-    // The semi-implicit update; a prescribed disc keeps its velocity.
+    // 4. The semi-implicit update, each disc's own dashpots implicit; a
+    //    prescribed disc keeps its velocity. 5. The tools' next pose.
     for (std::size_t k = 0; k < n; ++k) {
         if (!d.prescribed[k]) {
             const bonds::VelocityIncrement du = loads_.increment(d, k, dt);
