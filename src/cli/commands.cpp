@@ -1,10 +1,12 @@
 #include "cli/commands.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 
@@ -289,6 +291,18 @@ void add_run_options(CLI::App* command, Arguments& a, const std::string& default
 
 }  // namespace
 
+// Bad input (exit 2). Every rank of an mpirun reads the same input and finds
+// the same problems: rank 0 alone says them, and the others wait a moment
+// before they exit, as mpirun stops the whole job at the first rank that fails.
+static int refuse_input(const std::string& message) {
+    if (!sweep::is_mpi_worker_rank()) {
+        std::cerr << "soilbin: " << message << "\n";
+    } else {
+        std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
+    return 2;
+}
+
 int soilbin_main(int argc, char** argv) {
     CLI::App app{"soilbin: 2D bonded-disc DEM of a vibrating subsoiler cracking cohesive soil"};
     app.require_subcommand(1);
@@ -356,13 +370,11 @@ int soilbin_main(int argc, char** argv) {
         if (view->parsed()) return command_view(a);
         if (sweep->parsed()) return command_sweep(a, seeds->count() > 0);
         return command_info(a);
-    } catch (const ScenarioError& e) {
-        std::cerr << "soilbin: invalid scenario:\n" << e.what() << "\n";
-        return 2;
+    } catch (const ScenarioError& e) {  // bad input: every rank of an mpirun finds it, rank 0 says it
+        return refuse_input("invalid scenario:\n" + std::string(e.what()));
     } catch (const std::invalid_argument& e) {
-        std::cerr << "soilbin: " << e.what() << "\n";
-        return 2;
-    } catch (const std::exception& e) {
+        return refuse_input(e.what());
+    } catch (const std::exception& e) {  // may be one rank's alone: every rank says it
         std::cerr << "soilbin: " << e.what() << "\n";
         return 1;
     }

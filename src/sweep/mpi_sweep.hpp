@@ -18,6 +18,15 @@ inline bool launched_by_mpirun() {
     return false;
 }
 
+// Whether this process is a rank other than 0 of an mpirun, by the launcher's
+// environment: every rank reads the same input and finds the same errors, and
+// rank 0 alone reports them.
+inline bool is_mpi_worker_rank() {
+    for (const char* variable : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"})
+        if (const char* rank = std::getenv(variable)) return std::atoi(rank) > 0;
+    return false;
+}
+
 #ifdef SOILBIN_HAVE_MPI
 // Runs the sweep on every rank of MPI_COMM_WORLD (MPI is initialised and
 // finalised here; rank 0 claims the folder, claim_out_dir, and throws its

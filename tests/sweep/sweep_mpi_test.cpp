@@ -30,3 +30,18 @@ TEST_CASE("mpirun -n 2 deals a sweep's points and writes the tables a --jobs swe
         CHECK(read_text((scratch / "mpi" / point / file).string()) ==
               read_text((scratch / "jobs" / point / file).string()));
 }
+
+TEST_CASE("under mpirun a bad sweep is refused once, by rank 0, with nothing written", "[sweep][mpi]") {
+    const fs::path scratch = fs::temp_directory_path() / "soilbin-sweep-mpi-refused";
+    fs::remove_all(scratch);
+    const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 3 --oversubscribe ";
+    const auto r = run_soilbin(
+        "sweep scenarios/tests/small-bin.toml --vary contact.no_such_key=1,2 --out " + scratch.string(), mpirun);
+    INFO(r.output);
+    CHECK(r.exit_code != 0);
+    const std::string said = "sweep refused";
+    std::size_t times = 0;
+    for (auto at = r.output.find(said); at != std::string::npos; at = r.output.find(said, at + said.size())) ++times;
+    CHECK(times == 1);
+    CHECK(!fs::exists(scratch));
+}
