@@ -18,10 +18,8 @@
 // move since may pass half the skin: at most half the active skin early.
 //
 // Refreshing pays only where it leaves many pairs out: in a loose bed, where
-// most listed pairs are apart (the scaling beds keep 15-19% of them, with
-// the reference engine's active skin of a tenth of the skin). In a dense one
-// it would cost more than it saves (the paper bed would keep 84%, and was
-// slower for keeping 92% with a quarter of the skin), so at each rebuild,
+// most listed pairs are apart. In a dense one (the paper bed) it would cost
+// more than it saves, so at each rebuild,
 // where the active skin would keep more than kWorthFiltering of the listed
 // pairs, every listed pair is active until the next rebuild.
 #include <algorithm>

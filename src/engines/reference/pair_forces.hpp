@@ -1,6 +1,6 @@
 #pragma once
-// What the law gave a pair, as its discs' sums take it (add_pair_load in
-// engines/common/disc_loads.hpp): the contact normal, the two scalar forces
+// What the law gave a pair, as its discs' sums take it (bonds::add_pair_side,
+// bonds/pair_side_load.hpp): the contact normal, the two scalar forces
 // and the two dashpots that acted. A pair that adds nothing has all four
 // forces and dashpots zero, so that adding it changes no bit.
 //

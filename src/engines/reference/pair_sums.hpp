@@ -1,9 +1,9 @@
 #pragma once
 // The load sums of one block of discs, each disc summing its own pairs from
 // what the law left in its thread's PairRing, in the order PairIncidence
-// gives: the terms and the order of add_pair_load (engines/common/disc_loads.hpp)
-// for every pair, so the bits are those of a plain serial loop. Eight discs
-// run side by side where the CPU has AVX-512.
+// gives: each pair's bonds::add_pair_side (bonds/pair_side_load.hpp), so the
+// bits are those of the plain engine's loop. Eight discs run side by side
+// where the kernels are built with AVX-512 (SOILBIN_PAIR_SUMS_AVX512).
 #include <cstddef>
 
 #include "engines/common/disc_loads.hpp"

@@ -38,9 +38,9 @@ double skin_for(const Discs& discs) {
     return *std::min_element(discs.r_m.begin(), discs.r_m.end());
 }
 
-// The active pairs' skin, as a share of the skin (neighbour_list.hpp). On
-// the loose scaling beds a tenth of the skin steps 1.4 times as fast as a
-// quarter (fewer active pairs, more refreshes), and a twentieth no faster.
+// The active pairs' skin, as a share of the skin (neighbour_list.hpp): a
+// thinner one sweeps fewer pairs and refreshes them more often. A tenth was
+// the fastest on the loose scaling beds.
 constexpr double kActiveSkinShare = 0.1;
 }  // namespace
 
