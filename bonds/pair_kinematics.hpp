@@ -1,12 +1,11 @@
 #pragma once
 // From two bodies' positions and velocities to the scalar kinematics the law
-// needs (bonds/contact_law.hpp), and from the law's scalar forces back to
-// forces and torques on the bodies. Shared by both engines so that they agree
-// on every sign.
+// needs (bonds/contact_law.hpp); the way back, from the law's scalar forces to
+// the bodies' loads, is pair_side_load.hpp. Shared by every engine so that
+// they agree on every sign.
 #include <cmath>
 
 #include "bonds/contact_law.hpp"
-#include "bonds/pair_side_load.hpp"
 #include "geometry/vec2.hpp"
 
 namespace soilbin::bonds {
@@ -63,22 +62,6 @@ inline PairKinematics disc_rigid_kinematics(Vec2 n, Vec2 vi, double wi, double r
     k.vn_m_per_s = dot(dv, n);
     k.vt_m_per_s = dot(dv, frame.t) - wi * ri;
     return k;
-}
-
-// The force on body i (body j gets its negative) and the torques; both discs
-// of a pair turn the same way under a tangential force.
-struct PairLoad {
-    Vec2 force_on_i_N{};
-    double torque_i_Nm = 0.0;
-    double torque_j_Nm = 0.0;
-};
-
-inline PairLoad pair_load(const ContactFrame& frame, const PairForce& f, double ri, double rj) {
-    PairLoad load;
-    force_on_first(frame.n.x, frame.n.y, f.fn_N, f.fs_N, load.force_on_i_N.x, load.force_on_i_N.y);
-    load.torque_i_Nm = ri * f.fs_N;
-    load.torque_j_Nm = rj * f.fs_N;
-    return load;
 }
 
 }  // namespace soilbin::bonds

@@ -104,23 +104,29 @@ FailurePlane failure_plane(const CellGrid& grid, const FailureZone& zone,
     if (plane.angle_deg || plane.tool_side != 0) {
         const double outward = plane.angle_is_left ? -1.0 : 1.0, h = grid.cell_m;
         const double x0 = outermost_x_at(tool_pieces_m, tip.y, outward).value_or(tip.x);
-        auto face_x = [&](double y) { return outermost_x_at(tool_pieces_m, y, outward).value_or(x0); };
-        std::map<int, int> cells_out;  // row -> zone cells whose centre lies beyond the tool's face
+        struct Row {
+            double face_x = 0.0;   // where the tool's face crosses the row's centre line (x0 where it does not)
+            int cells_beyond = 0;  // the zone's cells whose centre lies beyond it
+        };
+        std::map<int, Row> rows;
         for (const std::size_t c : zone.cells) {
             const Vec2 centre = grid.centre(c);
             if (centre.y < tip.y) continue;
-            cells_out[grid.row(c)] += (centre.x - face_x(centre.y)) * outward > 0.0 ? 1 : 0;
+            const auto [at, fresh] = rows.emplace(grid.row(c), Row{});
+            Row& row = at->second;
+            if (fresh) row.face_x = outermost_x_at(tool_pieces_m, centre.y, outward).value_or(x0);
+            row.cells_beyond += (centre.x - row.face_x) * outward > 0.0 ? 1 : 0;
         }
         double zone_width_sum = 0.0, face_sum = 0.0, rise_sum = 0.0;
-        for (const auto& [row, n] : cells_out) {
-            const double y = grid.centre(grid.index(0, row)).y;
-            zone_width_sum += n * h;
-            face_sum += outward * (x0 - face_x(y));
+        for (const auto& [index, row] : rows) {
+            const double y = grid.centre(grid.index(0, index)).y;
+            zone_width_sum += row.cells_beyond * h;
+            face_sum += outward * (x0 - row.face_x);
             rise_sum += y - tip.y;
             plane.enclosing_top_y_m = y + 0.5 * h;
         }
         plane.enclosing_from_m = {x0, tip.y};
-        if (cells_out.size() >= 2 && rise_sum > 0.0) {
+        if (rows.size() >= 2 && rise_sum > 0.0) {
             const double b = (zone_width_sum - face_sum) / rise_sum;
             plane.enclosing_widening_per_rise = b;
             plane.enclosing_deg = std::atan2(1.0, b) * 180.0 / std::numbers::pi;

@@ -105,8 +105,8 @@ PreparedPacking prepare_packing(const Scenario& s, Progress& progress, std::stri
     if (!generated) world.tools = tools_at_start(s);
 
     report.initial_max_overlap_m = max_overlap_m(world.discs);
+    // Each stage below sets its own controls (relax_overlaps, settle) before it steps.
     std::unique_ptr<Engine> engine = make_engine(engine_name, s, std::move(world));
-    engine->set_controls(settling(s, s.packing.settle_damping_per_s, std::nullopt));
     if (generated) {
         // A grown bed is relaxed as it grows; a lattice's overlaps (two large
         // discs side by side) are pushed apart here.

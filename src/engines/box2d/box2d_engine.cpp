@@ -300,8 +300,6 @@ std::vector<PairSpring> Box2dEngine::pair_springs() const {
     for (const auto& [key, h] : contact_history_)
         if (live(h))
             springs.push_back({static_cast<std::int32_t>(key / n), static_cast<std::int32_t>(key % n), h.es_N});
-    std::sort(springs.begin(), springs.end(),
-              [](const PairSpring& a, const PairSpring& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
     return springs;
 }
 

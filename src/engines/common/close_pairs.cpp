@@ -3,14 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace soilbin {
-
-namespace {
-std::uint64_t pair_key(std::int32_t i, std::int32_t j) {
-    return static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j);
-}
-}  // namespace
 
 std::vector<std::vector<std::int32_t>> close_pairs_above(const Discs& d) {
     const std::size_t n = d.size();
@@ -64,10 +59,10 @@ std::size_t install_bonds(World& world, const std::vector<PairSpring>& springs, 
     const Discs& d = world.discs;
     std::unordered_map<std::uint64_t, double> spring_of;
     for (const PairSpring& s : springs) spring_of[pair_key(s.i, s.j)] = s.es_N;
-    std::unordered_map<std::uint64_t, bool> bonded;
+    std::unordered_set<std::uint64_t> bonded;
     for (std::size_t b = 0; b < world.bonds.size(); ++b) {
         const auto bond = static_cast<std::int32_t>(b);
-        bonded[pair_key(world.bonds.first(bond), world.bonds.second(bond))] = true;
+        bonded.insert(pair_key(world.bonds.first(bond), world.bonds.second(bond)));
     }
     std::size_t installed = 0;
     const std::vector<std::vector<std::int32_t>> above = close_pairs_above(d);

@@ -10,6 +10,13 @@
 
 namespace soilbin {
 
+// A disc pair (i, j) as one number, i in the high half: ordered as (i, j).
+inline std::uint64_t pair_key(std::int32_t i, std::int32_t j) {
+    return static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j);
+}
+inline std::int32_t first_of(std::uint64_t key) { return static_cast<std::int32_t>(key >> 32); }
+inline std::int32_t second_of(std::uint64_t key) { return static_cast<std::int32_t>(key & 0xffffffffu); }
+
 // For each disc i, the discs j > i in its cell and the eight around it, in
 // ascending order (a disc with a position that is not finite has none).
 std::vector<std::vector<std::int32_t>> close_pairs_above(const Discs& discs);

@@ -26,18 +26,18 @@ bool DiscLoads::add_disc_pair(const bonds::LawParams& law, const Discs& d, bonds
     return c.touching;
 }
 
-bonds::PairLoad DiscLoads::add_rigid(const bonds::LawParams& law, const Discs& d, std::size_t k,
-                                     const SurfaceContact& surface, Vec2 v_body, double& es_N, double dt_s) {
+ContactOutcome DiscLoads::add_rigid(const bonds::LawParams& law, const Discs& d, std::size_t k,
+                                    const SurfaceContact& surface, Vec2 v_body, double& es_N, double dt_s) {
     const ContactOutcome c =
         evaluate_rigid_contact(law, d.velocity(k), d.w_rad_per_s[k], d.r_m[k], surface, v_body, es_N, dt_s);
     add_rigid_outcome(sums_[k], implicit_, c, d.r_m[k]);
-    return c.load;
+    return c;
 }
 
 void DiscLoads::add_tool_contact(const bonds::LawParams& law, const Discs& d, std::size_t k, Tool& tool,
                                  const SurfaceContact& surface, double& es_N, double dt_s) {
-    const bonds::PairLoad load = add_rigid(law, d, k, surface, tool.velocity_m_per_s, es_N, dt_s);
-    const ToolReaction reaction = tool_reaction(d.position(k), d.r_m[k], surface, load, tool.offset_m);
+    const ContactOutcome c = add_rigid(law, d, k, surface, tool.velocity_m_per_s, es_N, dt_s);
+    const ToolReaction reaction = tool_reaction(d.position(k), d.r_m[k], surface, c, tool.offset_m);
     tool.force_N += reaction.force_N;
     tool.moment_Nm += reaction.moment_Nm;
 }
@@ -54,16 +54,10 @@ bonds::VelocityIncrement DiscLoads::increment(const Discs& d, std::size_t k, dou
     return velocity_increment(d, k, sums_[k], dt_s);
 }
 
-std::vector<bonds::LawParams> tool_laws(const Scenario& scenario, const std::vector<Tool>& tools) {
-    std::vector<bonds::LawParams> laws;
-    for (const Tool& tool : tools) laws.push_back(rigid_law(scenario, tool.settings.friction_deg));
-    return laws;
-}
-
 ContactLaws contact_laws(const Scenario& scenario, const std::vector<Tool>& tools,
                          std::optional<double> uniform_friction_deg) {
-    ContactLaws laws{soil_law(scenario), rigid_law(scenario, scenario.bin.wall_friction_deg),
-                     tool_laws(scenario, tools)};
+    ContactLaws laws{soil_law(scenario), rigid_law(scenario, scenario.bin.wall_friction_deg), {}};
+    for (const Tool& tool : tools) laws.tools.push_back(rigid_law(scenario, tool.settings.friction_deg));
     if (uniform_friction_deg) {
         const double tan_phi = rigid_law(scenario, *uniform_friction_deg).tan_phi;
         laws.soil.tan_phi = laws.wall.tan_phi = tan_phi;

@@ -38,11 +38,10 @@ inline void add_body_load(LoadSum& s, double m_kg, double inertia_kgm2, Vec2 v_m
     }
 }
 
-// What the law gives for one contact: its frame, the scalar forces, and the load on body i.
+// What the law gives for one contact: its frame and the scalar forces.
 struct ContactOutcome {
     bonds::ContactFrame frame;
     bonds::PairForce force;
-    bonds::PairLoad load;
     bool touching = false;  // overlap > 0
 };
 
@@ -84,7 +83,6 @@ inline bool evaluate_disc_pair(const bonds::LawParams& law, const Discs& d, std:
                                     d.w_rad_per_s[j], d.r_m[i], d.r_m[j], std::sqrt(dist_sq));
     out.frame = k.frame;
     out.force = bonds::pair_force(law, k.kin, dt_s, es_N, intact);
-    out.load = bonds::pair_load(k.frame, out.force, d.r_m[i], d.r_m[j]);
     out.touching = k.kin.delta_m > 0.0;
     return true;
 }
@@ -97,7 +95,6 @@ inline ContactOutcome evaluate_rigid_contact(const bonds::LawParams& law, Vec2 v
     const bonds::PairKinematics kin =
         bonds::disc_rigid_kinematics(surface.n, v_m_per_s, w_rad_per_s, r_m, surface.gap_m, v_body_m_per_s, out.frame);
     out.force = bonds::frictional_contact(law, kin, dt_s, es_N);
-    out.load = bonds::pair_load(out.frame, out.force, r_m, 0.0);
     out.touching = kin.delta_m > 0.0;
     return out;
 }
@@ -109,8 +106,10 @@ struct ToolReaction {
     double moment_Nm = 0.0;
 };
 inline ToolReaction tool_reaction(Vec2 disc_centre_m, double r_m, const SurfaceContact& surface,
-                                  const bonds::PairLoad& load_on_disc, Vec2 tool_offset_m) {
-    const Vec2 on_tool = -1.0 * load_on_disc.force_on_i_N;
+                                  const ContactOutcome& c, Vec2 tool_offset_m) {
+    Vec2 on_disc{};
+    bonds::force_on_first(c.frame.n.x, c.frame.n.y, c.force.fn_N, c.force.fs_N, on_disc.x, on_disc.y);
+    const Vec2 on_tool = -1.0 * on_disc;
     const Vec2 contact_point = disc_centre_m + r_m * surface.n;
     return {on_tool, cross(contact_point - tool_offset_m, on_tool)};
 }
@@ -128,9 +127,9 @@ public:
     // time_s. Returns true if the pair overlaps.
     bool add_disc_pair(const bonds::LawParams& law, const Discs& discs, bonds::BondTable& bonds, std::int32_t i,
                        std::int32_t j, std::int32_t bond, double& es_N, double time_s, double dt_s);
-    // Disc k against a rigid surface moving at v_body; returns the load on the disc.
-    bonds::PairLoad add_rigid(const bonds::LawParams& law, const Discs& discs, std::size_t k,
-                              const SurfaceContact& surface, Vec2 v_body_m_per_s, double& es_N, double dt_s);
+    // Disc k against a rigid surface moving at v_body; returns what the law gave.
+    ContactOutcome add_rigid(const bonds::LawParams& law, const Discs& discs, std::size_t k,
+                             const SurfaceContact& surface, Vec2 v_body_m_per_s, double& es_N, double dt_s);
     // Disc k against tool `tool`: adds the reaction to the tool's force and moment.
     void add_tool_contact(const bonds::LawParams& law, const Discs& discs, std::size_t k, Tool& tool,
                           const SurfaceContact& surface, double& es_N, double dt_s);
@@ -144,11 +143,9 @@ private:
     std::vector<LoadSum> sums_;
 };
 
-// The law between a disc and each tool (the tool's friction, no cohesion).
-std::vector<bonds::LawParams> tool_laws(const Scenario& scenario, const std::vector<Tool>& tools);
-
-// The laws of every contact: disc-disc, disc-wall and disc-tool, with the
-// scenario's friction angles or, while a bed is prepared, one for all.
+// The laws of every contact: disc-disc, disc-wall and disc-tool (each tool's
+// own friction, no cohesion), with the scenario's friction angles or, while a
+// bed is prepared, one for all.
 struct ContactLaws {
     bonds::LawParams soil, wall;
     std::vector<bonds::LawParams> tools;

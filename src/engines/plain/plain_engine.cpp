@@ -19,7 +19,7 @@ PlainEngine::PlainEngine(const Scenario& scenario, World world)
     for (std::size_t b = 0; b < world_.bonds.size(); ++b) {
         const auto bond = static_cast<std::int32_t>(b);
         const std::int32_t i = world_.bonds.first(bond), j = world_.bonds.second(bond);
-        const std::uint64_t pair = key(std::min(i, j), std::max(i, j));
+        const std::uint64_t pair = pair_key(std::min(i, j), std::max(i, j));
         bond_of_[pair] = bond;
         pair_es_[pair] = world_.bonds.shear_spring_N(bond);  // the friction spring it was bonded with
     }
@@ -45,7 +45,7 @@ void PlainEngine::step() {
     for (std::size_t a = 0; a < n; ++a) {
         const auto i = static_cast<std::int32_t>(a);
         for (const std::int32_t j : pairs[a]) {
-            const std::uint64_t pair = key(i, j);
+            const std::uint64_t pair = pair_key(i, j);
             const auto bond = bond_of_.find(pair);
             const auto spring = pair_es_.find(pair);
             double es = spring == pair_es_.end() ? 0.0 : spring->second;
@@ -105,7 +105,7 @@ void PlainEngine::step() {
 std::vector<std::vector<std::int32_t>> PlainEngine::candidate_pairs() const {
     std::vector<std::vector<std::int32_t>> pairs = close_pairs_above(world_.discs);
     for (const auto& [pair, bond] : bond_of_)
-        if (world_.bonds.intact(bond)) pairs[pair >> 32].push_back(static_cast<std::int32_t>(pair & 0xffffffffu));
+        if (world_.bonds.intact(bond)) pairs[static_cast<std::size_t>(first_of(pair))].push_back(second_of(pair));
     for (auto& js : pairs) {
         std::sort(js.begin(), js.end());
         js.erase(std::unique(js.begin(), js.end()), js.end());
@@ -120,10 +120,7 @@ void PlainEngine::set_controls(const StepControls& controls) {
 
 std::vector<PairSpring> PlainEngine::pair_springs() const {
     std::vector<PairSpring> springs;
-    for (const auto& [pair, es] : pair_es_)
-        springs.push_back({static_cast<std::int32_t>(pair >> 32), static_cast<std::int32_t>(pair & 0xffffffffu), es});
-    std::sort(springs.begin(), springs.end(),
-              [](const PairSpring& a, const PairSpring& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+    for (const auto& [pair, es] : pair_es_) springs.push_back({first_of(pair), second_of(pair), es});
     return springs;
 }
 

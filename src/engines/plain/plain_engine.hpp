@@ -40,9 +40,6 @@ private:
     // (close_pairs_above) and every intact bond's pair however far it has
     // stretched; each i's j ascending.
     std::vector<std::vector<std::int32_t>> candidate_pairs() const;
-    static std::uint64_t key(std::int32_t i, std::int32_t j) {
-        return static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j);
-    }
 
     const Scenario& scenario_;
     World world_;
@@ -50,7 +47,7 @@ private:
     ContactLaws laws_;  // disc-disc, disc-wall and disc-tool
     DiscLoads loads_;
     bool keeps_disc_loads_ = true;
-    std::unordered_map<std::uint64_t, std::int32_t> bond_of_;  // (i, j) -> its bond
+    std::unordered_map<std::uint64_t, std::int32_t> bond_of_;  // pair_key(i, j) -> its bond
     // The tangential spring e_s of each pair that has one (absent: zero), and of
     // each disc against each wall and each tool, [surface][disc].
     std::unordered_map<std::uint64_t, double> pair_es_;

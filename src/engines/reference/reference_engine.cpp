@@ -48,13 +48,11 @@ ReferenceEngine::ReferenceEngine(const Scenario& scenario, World world)
     : scenario_(scenario),
       world_(std::move(world)),
       laws_(contact_laws(scenario, world_.tools)),
+      controls_(StepControls::of_run(scenario)),
       dt_s_(scenario.run.dt_s),
-      gravity_m_per_s2_(scenario.run.gravity_m_per_s2),
-      global_damping_per_s_(scenario.run.global_damping_per_s),
       implicit_damping_(scenario.contact.damping == DampingScheme::implicit_per_disc),
       list_(skin_for(world_.discs), kActiveSkinShare * skin_for(world_.discs)),
       rigid_(skin_for(world_.discs)) {
-    set_controls(StepControls::of_run(scenario));
     const std::size_t n = world_.discs.size();
     wall_es_.assign(kWallCount, std::vector<double>(n, 0.0));
     tool_es_.assign(world_.tools.size(), std::vector<double>(n, 0.0));
@@ -129,7 +127,7 @@ void ReferenceEngine::step() {
         worst_move_sq_m2_ = std::max(worst_move_sq_m2_, tallies_[t].worst_move_sq_m2);
     record_failures();
     sum_tool_loads();
-    advance_tools_and_clock(world_, dt_s_, tools_frozen_);
+    advance_tools_and_clock(world_, dt_s_, controls_.tools_frozen);
 }
 
 // One thread's share of a step: the discs [first, end) of range `thread`.
@@ -198,7 +196,7 @@ void ReferenceEngine::sweep(std::size_t thread, std::size_t team, const FirstOf&
         evaluate_pair_block(laws_.soil, dt_s_, records, list_.intact().data(), list_, block_pair, end_pair, end,
                             thread + 1 < team ? kept : nullptr, ring, results);
         tally_block_pairs(block_pair, end_pair, results, tally);
-        open_block_loads(d, block, block_end, gravity_m_per_s2_, global_damping_per_s_, loads);
+        open_block_loads(d, block, block_end, controls_.gravity_m_per_s2, controls_.global_damping_per_s, loads);
         add_pair_sums(incidence_, ring, d.r_m.data(), block, block_end, implicit_damping_, loads);
         for (; next_near_rigid != near_rigid.end() && static_cast<std::size_t>(*next_near_rigid) < block_end;
              ++next_near_rigid) {
@@ -291,7 +289,7 @@ void ReferenceEngine::add_rigid_loads(std::size_t k, LoadSum& sum) {
         const ContactOutcome o = evaluate_rigid_contact(laws_.tools[t], d.velocity(k), d.w_rad_per_s[k], r, *s,
                                                         tool.velocity_m_per_s, tool_es_[t][k], dt_s_);
         add_rigid_outcome(sum, implicit_damping_, o, r);
-        share = {tool_reaction(c, r, *s, o.load, tool.offset_m), 1};
+        share = {tool_reaction(c, r, *s, o, tool.offset_m), 1};
     }
 }
 
@@ -360,9 +358,7 @@ void ReferenceEngine::sum_tool_loads() {
 }
 
 void ReferenceEngine::set_controls(const StepControls& controls) {
-    gravity_m_per_s2_ = controls.gravity_m_per_s2;
-    global_damping_per_s_ = controls.global_damping_per_s;
-    tools_frozen_ = controls.tools_frozen;
+    controls_ = controls;
     laws_ = contact_laws(scenario_, world_.tools, controls.uniform_friction_deg);
 }
 

@@ -75,12 +75,10 @@ private:
 
     const Scenario& scenario_;
     World world_;
-    ContactLaws laws_;  // disc-disc, disc-wall and disc-tool
+    ContactLaws laws_;       // disc-disc, disc-wall and disc-tool
+    StepControls controls_;  // the scenario's own until set_controls
     double dt_s_;
-    double gravity_m_per_s2_;
-    double global_damping_per_s_;
     bool implicit_damping_;
-    bool tools_frozen_ = false;
     bool keeps_disc_loads_ = true;
     NeighbourList list_;
     // The largest squared move of any disc since the list's build, tallied by
