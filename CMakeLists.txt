@@ -30,6 +30,9 @@ find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
+# soilbin calibrate's derivative-free optimizers (Debian's libnlopt-cxx-dev); its
+# nlopt.hpp is inline over the C library, NLopt::nlopt.
+find_package(NLopt 2.7 REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 
@@ -116,6 +119,17 @@ add_library(soilbin_core STATIC
   src/sweep/sweep_pictures.cpp
   src/sweep/point_queue.cpp
   src/sweep/run_sweep.cpp
+  src/lab/specimen.cpp
+  src/lab/loading_rig.cpp
+  src/lab/line_fit.cpp
+  src/lab/bending.cpp
+  src/lab/biaxial.cpp
+  src/lab/tension.cpp
+  src/lab/lab_plot.cpp
+  src/lab/run_lab.cpp
+  src/calibrate/calibration_plan.cpp
+  src/calibrate/run_calibration.cpp
+  src/calibrate/calibration_outputs.cpp
   src/cli/commands.cpp
 )
 # libfccp's header trips a GCC 12 warning about its own strncpy.
@@ -181,7 +195,8 @@ configure_file(src/viewer/page_template.hpp.in ${PROJECT_BINARY_DIR}/generated/v
 target_include_directories(soilbin_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(soilbin_core PUBLIC box2d::box2d tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-                      CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::CAIRO PkgConfig::PNG Eigen3::Eigen)
+                      CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::CAIRO PkgConfig::PNG Eigen3::Eigen
+                      NLopt::nlopt)
 
 # `mpirun -n K soilbin sweep` (docs/sweeps.md): with MPI where CMake finds it
 # (Debian's libopenmpi-dev, which `make deps` installs); without, the sweep
@@ -275,6 +290,12 @@ if(SOILBIN_TESTS)
     tests/simulation/prepare_on_engines_test.cpp
     tests/sweep/sweep_plan_test.cpp
     tests/sweep/sweep_stats_test.cpp
+    tests/lab/line_fit_test.cpp
+    tests/lab/bending_test.cpp
+    tests/lab/tension_test.cpp
+    tests/lab/biaxial_test.cpp
+    tests/calibrate/calibration_plan_test.cpp
+    tests/teaching/calibration_demo_test.cpp
     tests/sweep/sweep_command_test.cpp
   )
   if(MPI_CXX_FOUND)

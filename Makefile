@@ -8,7 +8,7 @@ SCENARIO  ?= scenarios/paper/two-curved-shanks.toml
 JOBS      ?= $(shell nproc)
 DEBIAN_PACKAGES = build-essential cmake libbox2d-dev libeigen3-dev catch2 libfccp-dev \
                   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libcairo2-dev libpng-dev pkg-config libbenchmark-dev \
-                  libopenmpi-dev openmpi-bin chromium clang-format
+                  libopenmpi-dev openmpi-bin libnlopt-cxx-dev chromium clang-format
 # Debian's nodejs and npm, only where no node/npm is installed: a Node.js from
 # elsewhere (NodeSource bundles npm) conflicts with Debian's npm package.
 NODE_PACKAGES = nodejs npm

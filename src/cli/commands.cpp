@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "calibrate/run_calibration.hpp"
 #include "compare/compare_engines.hpp"
 #include "engines/engine.hpp"
 #include "metrics/metrics_table.hpp"
@@ -65,6 +66,22 @@ void render_into(const std::filesystem::path& dir, const pictures::RenderOptions
                 (dir / "plots").string().c_str());
 }
 
+// A lab test's numbers, one a line: the scalars of summary.json's "lab", and each biaxial test's.
+void print_lab_numbers(const std::string& name, const nlohmann::json& lab) {
+    std::printf("%s: lab test %s on %zu discs\n", name.c_str(), lab["kind"].get<std::string>().c_str(),
+                lab["specimen"]["discs"].get<std::size_t>());
+    const auto print_scalars = [](const nlohmann::json& table, const char* indent) {
+        for (const auto& [key, value] : table.items())
+            if (value.is_number()) std::printf("%s%-40s %.6g\n", indent, key.c_str(), value.get<double>());
+    };
+    print_scalars(lab, "  ");
+    if (lab.contains("tests"))
+        for (const auto& test : lab["tests"]) {
+            std::printf("  test at %g Pa\n", test["confining_Pa"].get<double>());
+            print_scalars(test, "    ");
+        }
+}
+
 int command_run(const Arguments& a) {
     check_render_options(a.render);
     const Scenario s = load_scenario(a.scenario, a.overrides);
@@ -75,6 +92,12 @@ int command_run(const Arguments& a) {
     options.show_progress = !a.quiet;
     options.resolved_scenario_toml = resolved_scenario_text(a.scenario, a.overrides);
     const nlohmann::json summary = run_simulation(s, options);
+    if (s.lab.kind != LabKind::none) {
+        print_lab_numbers(s.name, summary["lab"]);
+        std::printf("results: %s (summary.json, lab_curve.csv, plots/lab_curve.png)\n",
+                    options.out_dir.string().c_str());
+        return 0;
+    }
     std::printf("%s: %s engine, %zu elements, %lld steps, %.3f s simulated in %.2f s wall, %.3g particle-steps/s\n",
                 s.name.c_str(), a.engine.c_str(), summary["elements"].get<std::size_t>(),
                 summary["steps"].get<long long>(), summary["simulated_time_s"].get<double>(),
@@ -280,6 +303,30 @@ int command_sweep(const Arguments& a, bool seeds_given) {
     return failed == 0 ? 0 : 1;
 }
 
+int command_calibrate(const Arguments& a) {
+    const calibrate::CalibrationPlan plan = calibrate::load_calibration(a.scenario);
+    calibrate::CalibrateOptions options;
+    options.out_dir = a.out_dir.empty() ? std::filesystem::path("results") / (plan.name + "-calibration")
+                                        : std::filesystem::path(a.out_dir);
+    options.engine = a.engine;
+    options.jobs = a.jobs;
+    options.threads = a.threads;
+    options.quiet = a.quiet;
+    make_engine(a.engine, load_scenario(plan.targets.front().scenario), World{});  // an unknown engine, before any run
+    const calibrate::CalibrationResult result = calibrate::run_calibration(plan, options);
+    const calibrate::Evaluation& best = result.evaluations[result.best];
+    std::printf("calibrate: %zu evaluations, %s; best is evaluation %zu, objective %.4g\n", result.evaluations.size(),
+                result.stop_reason.c_str(), result.best, best.objective);
+    for (std::size_t k = 0; k < plan.parameters.size(); ++k)
+        std::printf("  %-32s %.6g\n", plan.parameters[k].key.c_str(), best.parameters[k]);
+    for (std::size_t t = 0; t < plan.targets.size(); ++t)
+        std::printf("  %-48s %.6g (wanted %.6g +/- %.3g)\n", plan.targets[t].label().c_str(), best.targets[t].mean,
+                    plan.targets[t].value, plan.targets[t].tolerance);
+    std::printf("results: %s (report.md, calibration.csv, best.toml, plots/convergence.png)\n",
+                options.out_dir.string().c_str());
+    return 0;
+}
+
 // What `run` and `compare` both take.
 void add_run_options(CLI::App* command, Arguments& a, const std::string& default_out) {
     command->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
@@ -352,6 +399,14 @@ int soilbin_main(int argc, char** argv) {
     sweep->add_flag("--list", a.list, "print the points, one a line (index, id, overrides), and run nothing");
     sweep->add_option("--point", a.point, "run only the point of this index (for a job array)");
     sweep->add_flag("--collect", a.collect, "write the tables from the points done so far, and run nothing");
+    CLI::App* calibrate = app.add_subcommand(
+        "calibrate", "fit scenario keys to target numbers of lab tests or bin runs (NLopt, ensemble means over seeds)");
+    calibrate->add_option("calibration", a.scenario, "calibration file (TOML; docs/calibration.md)")->required();
+    calibrate->add_option("--out", a.out_dir, "results folder (default results/<name>-calibration)");
+    calibrate->add_option("--jobs", a.jobs, "runs at once, each with --threads")->check(CLI::PositiveNumber);
+    calibrate->add_option("--threads", a.threads, "worker threads per run")->check(CLI::PositiveNumber);
+    calibrate->add_option("--engine", a.engine, "reference, plain or box2d");
+    calibrate->add_flag("--quiet", a.quiet, "no progress on stderr");
     CLI::App* info = app.add_subcommand("info", "validate a scenario and print its derived quantities");
     info->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
     info->add_option("--set", a.overrides, "override a key: --set run.dt_s=2e-5");
@@ -369,6 +424,7 @@ int soilbin_main(int argc, char** argv) {
         if (metrics->parsed()) return command_metrics(a);
         if (view->parsed()) return command_view(a);
         if (sweep->parsed()) return command_sweep(a, seeds->count() > 0);
+        if (calibrate->parsed()) return command_calibrate(a);
         return command_info(a);
     } catch (const ScenarioError& e) {  // bad input: every rank of an mpirun finds it, rank 0 says it
         return refuse_input("invalid scenario:\n" + std::string(e.what()));

@@ -16,7 +16,7 @@ Vec2 motion_offset_m(const MotionSettings& m, double t) {
         }
         case MotionKind::linear: {
             const double elapsed = std::clamp(t - m.start_s, 0.0, m.duration_s);
-            return elapsed * m.velocity_m_per_s;
+            return m.from_m + elapsed * m.velocity_m_per_s;
         }
     }
     return {};

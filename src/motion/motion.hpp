@@ -8,7 +8,7 @@ namespace soilbin {
 
 // static: zero. sine: vertical -A cos(2 pi f (t - t0)) during [t0, t0 + T] and
 // -A outside it, so the tool starts and ends at its lowest point. linear:
-// v (t - t0) clamped to [t0, t0 + T].
+// from + v (t - t0), t clamped to [t0, t0 + T].
 Vec2 motion_offset_m(const MotionSettings& motion, double t_s);
 
 // The velocity both engines give a tool on the step that starts at t: the

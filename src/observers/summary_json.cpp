@@ -5,6 +5,22 @@
 
 namespace soilbin {
 
+nlohmann::json packing_json(const Scenario& s, const PackingReport& packing, double settle_wall_time_s) {
+    return {{"initial_discs", packing.initial_discs},
+            {"trimmed_discs", packing.trimmed_discs},
+            {"carved_discs", packing.carved_discs},
+            {"initial_max_overlap_m", packing.initial_max_overlap_m},
+            {"relax_steps", packing.relax_steps},
+            {"settle_time_s", packing.settle_time_s},
+            {"settle_steps", packing.settle_steps},
+            {"settle_wall_time_s", settle_wall_time_s},
+            {"grow_steps", packing.grow_steps},
+            {"settled", packing.settled},
+            {"settle_ke_per_disc_target_J", s.packing.settle_ke_per_disc_J},
+            {"ke_per_disc_at_bonding_J", packing.ke_per_disc_at_bonding_J},
+            {"surface_top_m", packing.surface_top_m}};
+}
+
 nlohmann::json summary_json(const Scenario& s, const Engine& engine, const PackingReport& packing,
                             const TimeseriesRecorder& timeseries, const RunTiming& timing,
                             const metrics::Fabric& initial_fabric) {
@@ -40,20 +56,7 @@ nlohmann::json summary_json(const Scenario& s, const Engine& engine, const Packi
         {"kinetic_energy_peak_J", timeseries.peak_kinetic_energy_J()},
         {"kinetic_energy_final_J", timeseries.last_kinetic_energy_J()},
         {"tools", tools},
-        {"packing",
-         {{"initial_discs", packing.initial_discs},
-          {"trimmed_discs", packing.trimmed_discs},
-          {"carved_discs", packing.carved_discs},
-          {"initial_max_overlap_m", packing.initial_max_overlap_m},
-          {"relax_steps", packing.relax_steps},
-          {"settle_time_s", packing.settle_time_s},
-          {"settle_steps", packing.settle_steps},
-          {"settle_wall_time_s", timing.settle_wall_time_s},
-          {"grow_steps", packing.grow_steps},
-          {"settled", packing.settled},
-          {"settle_ke_per_disc_target_J", s.packing.settle_ke_per_disc_J},
-          {"ke_per_disc_at_bonding_J", packing.ke_per_disc_at_bonding_J},
-          {"surface_top_m", packing.surface_top_m}}},
+        {"packing", packing_json(s, packing, timing.settle_wall_time_s)},
         {"fabric", metrics::fabric_summary(initial_fabric, metrics::intact_bond_fabric(w))},
         {"engine_details", engine.details()},
     };

@@ -15,6 +15,9 @@ struct RunTiming {
     int threads = 1;
 };
 
+// summary.json's "packing": how the bed was made (a lab test's specimen too).
+nlohmann::json packing_json(const Scenario& scenario, const PackingReport& packing, double settle_wall_time_s);
+
 // `initial_fabric` is the bed's at t = 0 (the World has moved on since); the
 // final fabric is the engine's World's intact bonds.
 nlohmann::json summary_json(const Scenario& scenario, const Engine& engine, const PackingReport& packing,

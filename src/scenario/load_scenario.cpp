@@ -135,10 +135,16 @@ std::string read_name(TomlReader& r) {
     return *name;
 }
 
-RunSettings read_run(TomlReader& r) {
+// A lab test's length follows from its loading (lab.*), so its file has no run.duration_s.
+RunSettings read_run(TomlReader& r, bool lab_test) {
     RunSettings run;
     r.table("run", "duration and time step of the run", P::required);
-    run.duration_s = required(r, "run.duration_s", "s, simulated time after settling, > 0", kPositive);
+    if (!lab_test)
+        run.duration_s = required(r, "run.duration_s", "s, simulated time after settling, > 0", kPositive);
+    else if (r.has("run.duration_s"))
+        r.error_at("run.duration_s",
+                   "run.duration_s: a lab test runs until its loading ends (lab.max_strain or lab.max_deflection_m); "
+                   "remove the key");
     run.dt_s = required(r, "run.dt_s", "s, time step, > 0 and within the stable bound", kPositive);
     if (const auto seed = r.integer("run.seed", "integer >= 0 that drives every random choice", P::optional)) {
         if (*seed < 0)
@@ -256,6 +262,75 @@ CompareTolerances read_compare(TomlReader& r) {
     c.map_cell_m =
         optional_or(r, "compare.map_cell_m", "m, cell size of the broken-bond maps, > 0", kPositive, c.map_cell_m);
     return c;
+}
+
+// ---------------------------------------------------------------- lab tests
+
+// [lab]: the kind's own keys (LabSettings); the other kinds' keys are ignored,
+// so that --set lab.kind=... switches kinds.
+LabSettings read_lab(TomlReader& r) {
+    LabSettings lab;
+    const auto kind =
+        read_kind(r, "lab.kind", "\"bending\", \"biaxial\" or \"tension\"", {"bending", "biaxial", "tension"});
+    lab.specimen_width_m =
+        required(r, "lab.specimen_width_m", "m, the mould's width: the specimen's before loading, > 0", kPositive);
+    lab.specimen_height_m =
+        required(r, "lab.specimen_height_m", "m, the mould's height: the specimen's before loading, > 0", kPositive);
+    lab.element_thickness_m =
+        optional_or(r, "lab.element_thickness_m", "m, the discs' length a out of the plane (section 2.5), > 0",
+                    kPositive, lab.element_thickness_m);
+    const std::initializer_list<const char*> bending_keys{"span_m", "loading_velocity_m_per_s", "max_deflection_m",
+                                                          "prism_thickness_m"};
+    const std::initializer_list<const char*> axial_keys{"strain_rate_per_s", "max_strain"};
+    if (kind == "bending") {
+        lab.kind = LabKind::bending;
+        lab.span_m = required(r, "lab.span_m", "m, between the supports, > 0", kPositive);
+        if (lab.span_m >= lab.specimen_width_m && lab.specimen_width_m > 0.0)
+            r.error_at("lab.span_m", "lab.span_m = " + number_text(lab.span_m) +
+                                         " must be less than lab.specimen_width_m = " +
+                                         number_text(lab.specimen_width_m) + " (the beam rests on both supports)");
+        lab.loading_velocity_m_per_s =
+            required(r, "lab.loading_velocity_m_per_s", "m/s, the loader's speed, > 0", kPositive);
+        lab.max_deflection_m = required(r, "lab.max_deflection_m", "m, where the loading stops, > 0", kPositive);
+        lab.prism_thickness_m =
+            optional_or(r, "lab.prism_thickness_m", "m, the measured prism's thickness out of the plane, > 0",
+                        kPositive, lab.prism_thickness_m);
+        ignore_keys(r, "lab", axial_keys);
+        ignore_keys(r, "lab", {"confining_pressures_Pa"});
+        return lab;
+    }
+    if (kind == "biaxial" || kind == "tension") {
+        lab.kind = kind == "biaxial" ? LabKind::biaxial : LabKind::tension;
+        lab.strain_rate_per_s = required(r, "lab.strain_rate_per_s", "1/s, axial strain rate, > 0", kPositive);
+        lab.max_strain = required(r, "lab.max_strain", "axial strain where the loading stops, in (0, 1)", kOpenUnit);
+        ignore_keys(r, "lab", bending_keys);
+        if (lab.kind == LabKind::biaxial) {
+            lab.confining_pressures_Pa = required_array(r, "lab.confining_pressures_Pa",
+                                                        "Pa, one test per confining pressure, each > 0", kPositive);
+            // Friction and cohesion come from a line through the peaks: two
+            // points fix it, a third shows how straight it is.
+            if (r.has("lab.confining_pressures_Pa") && lab.confining_pressures_Pa.size() < 3)
+                r.error_at("lab.confining_pressures_Pa", "lab.confining_pressures_Pa has " +
+                                                             std::to_string(lab.confining_pressures_Pa.size()) +
+                                                             " entries; a Mohr-Coulomb fit needs at least 3");
+        } else {
+            ignore_keys(r, "lab", {"confining_pressures_Pa"});
+        }
+        return lab;
+    }
+    ignore_keys(r, "lab", bending_keys);
+    ignore_keys(r, "lab", axial_keys);
+    ignore_keys(r, "lab", {"confining_pressures_Pa"});
+    return lab;
+}
+
+// A lab test's bin is its mould.
+BinSettings mould_of(const LabSettings& lab, double contact_friction_deg) {
+    BinSettings bin;
+    bin.width_m = lab.specimen_width_m;
+    bin.depth_m = lab.specimen_height_m;
+    bin.wall_friction_deg = contact_friction_deg;
+    return bin;
 }
 
 BinSettings read_bin(TomlReader& r, double contact_friction_deg) {
@@ -657,8 +732,21 @@ Scenario read_scenario(const toml::table& table, const fs::path& file, std::set<
     s.name = read_name(r);
     s.description = r.string("description", "free text", P::optional).value_or("");
     s.contact = read_contact(r);  // first: the walls and tools default to its friction angle
-    s.run = read_run(r);
-    s.bin = read_bin(r, s.contact.friction_deg);
+    const bool lab_test = r.table("lab", "a laboratory test on a specimen of this soil", P::optional);
+    s.run = read_run(r, lab_test);
+    if (lab_test) {
+        s.lab = read_lab(r);
+        s.bin = mould_of(s.lab, s.contact.friction_deg);
+        for (const char* table : {"bin", "tools"})
+            if (r.has(table)) {
+                r.mark_read(table);
+                r.error_at(table, std::string(table) +
+                                      ": a lab test has no bin and no tools: its mould is lab.specimen_width_m x "
+                                      "lab.specimen_height_m, and its platens are placed around the specimen");
+            }
+    } else {
+        s.bin = read_bin(r, s.contact.friction_deg);
+    }
     s.packing = read_packing(r, s.bin.depth_m, file);
     const std::vector<ReadTool> tools = read_tools(r, s.contact.friction_deg);
     s.box2d = read_box2d(r);

@@ -90,6 +90,9 @@ struct MotionSettings {
     double start_s = 0.0;       // t0
     double duration_s = 0.0;    // T: the motion acts during [t0, t0 + T]
     Vec2 velocity_m_per_s{};    // linear: constant velocity during [t0, t0 + T]
+    // linear: the offset at t0. Scenario files have none (0); a lab test's
+    // servo steers a platen by starting a new leg where the platen stands.
+    Vec2 from_m{};
 };
 
 struct ToolSettings {
@@ -118,6 +121,30 @@ struct CompareTolerances {
     double map_cell_m = 0.04;          // cell size of those maps
 };
 
+enum class LabKind { none, bending, biaxial, tension };
+
+// A laboratory test on a specimen of the scenario's own soil (src/lab/,
+// docs/calibration.md). The specimen is packed, settled and bonded in a mould
+// of its size, as a bin of that size (Scenario::bin), then taken out and
+// loaded between rigid platens with gravity off, as a test machine zeroes
+// the specimen's weight.
+struct LabSettings {
+    LabKind kind = LabKind::none;
+    double specimen_width_m = 0.0;  // the mould's inside: the specimen's size before loading
+    double specimen_height_m = 0.0;
+    double element_thickness_m = 0.15;  // a: the discs' length out of the plane (section 2.5), for stresses
+    // bending: three-point, supports under the beam span_m apart, a loader on its middle.
+    double span_m = 0.0;
+    double loading_velocity_m_per_s = 0.0;  // the loader's speed
+    double max_deflection_m = 0.0;          // where loading stops
+    double prism_thickness_m = 0.05;        // the measured prism across the section (section 2.5: 5 cm)
+    // biaxial: each confinement held by servo-controlled side walls while the top platen comes down.
+    std::vector<double> confining_pressures_Pa;
+    // biaxial and tension: the axial strain rate and the axial strain where loading stops.
+    double strain_rate_per_s = 0.0;
+    double max_strain = 0.0;
+};
+
 struct Scenario {
     std::string name;  // results go to results/<name>/ by default
     std::string description;
@@ -129,6 +156,7 @@ struct Scenario {
     std::vector<ToolSettings> tools;
     Box2dSettings box2d;
     CompareTolerances compare;
+    LabSettings lab;  // kind none: a soil-bin run
 };
 
 }  // namespace soilbin

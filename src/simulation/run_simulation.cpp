@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "engines/engine.hpp"
+#include "lab/run_lab.hpp"
 #include "metrics/bed_fabric.hpp"
 #include "metrics/failure_metrics.hpp"
 #include "observers/atomic_file.hpp"
@@ -24,15 +25,10 @@ namespace soilbin {
 
 namespace fs = std::filesystem;
 
-nlohmann::json run_simulation(const Scenario& s, const RunOptions& options) {
-    omp_set_num_threads(options.threads);
-    Progress progress(options.show_progress);
-    // Refuse an unknown engine before minutes of settling, with an empty world.
-    make_engine(options.engine, s, World{});
-
+PreparedPacking prepared_bed(const Scenario& s, const RunOptions& options, Progress& progress,
+                             double& settle_wall_time_s) {
     const auto settle_start = std::chrono::steady_clock::now();
     PreparedPacking prepared;
-    double settle_wall_time_s = 0.0;
     const fs::path& shared = options.shared_bed_file;
     if (!shared.empty() && fs::exists(shared)) {
         SharedBed bed = read_shared_bed(shared, options.bed_key, s);
@@ -46,6 +42,18 @@ nlohmann::json run_simulation(const Scenario& s, const RunOptions& options) {
         settle_wall_time_s = seconds_since(settle_start);
         if (!shared.empty()) write_shared_bed(shared, options.bed_key, prepared, settle_wall_time_s);
     }
+    return prepared;
+}
+
+nlohmann::json run_simulation(const Scenario& s, const RunOptions& options) {
+    omp_set_num_threads(options.threads);
+    Progress progress(options.show_progress);
+    // Refuse an unknown engine before minutes of settling, with an empty world.
+    make_engine(options.engine, s, World{});
+
+    if (s.lab.kind != LabKind::none) return lab::run_lab(s, options, progress);
+    double settle_wall_time_s = 0.0;
+    PreparedPacking prepared = prepared_bed(s, options, progress, settle_wall_time_s);
     const PackingReport report = prepared.report;
     EngineRun run = run_prepared(s, make_engine(options.engine, s, std::move(prepared.world)), report,
                                  settle_wall_time_s, options, progress);

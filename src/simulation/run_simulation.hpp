@@ -26,6 +26,13 @@ struct RunOptions {
     std::string bed_key;  // the scenario's bed_key(), with a shared bed
 };
 
+// The bed a run starts from: the shared bed where options name one that
+// exists, else prepared (and saved as the shared bed where one is named).
+// `settle_wall_time_s`: what preparing it took, when it was made.
+PreparedPacking prepared_bed(const Scenario& scenario, const RunOptions& options, Progress& progress,
+                             double& settle_wall_time_s);
+
+// A lab test (scenario.lab) runs as lab/run_lab.hpp says instead.
 // Runs the scenario and writes summary.json, timeseries.csv,
 // particles_initial.csv, particles_final.csv, bonds_final.csv and snapshots/
 // to out_dir. Returns the summary. (The pictures are drawn from these files

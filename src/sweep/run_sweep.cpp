@@ -27,8 +27,6 @@ namespace soilbin::sweep {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 std::optional<nlohmann::json> read_json(const fs::path& file) {
     std::ifstream in(file);
     if (!in) return std::nullopt;
@@ -38,6 +36,8 @@ std::optional<nlohmann::json> read_json(const fs::path& file) {
         return std::nullopt;  // never written half (atomic_file.hpp); a foreign file counts as not done
     }
 }
+
+namespace {
 
 nlohmann::json plan_record(const Plan& plan, const SweepOptions& options) {
     nlohmann::json record = plan.identity();

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct SweepOptions {
     std::string command_line;                // for sweep.json
     std::vector<std::string> point_command;  // argv of this sweep for one point: `--point I` is appended
 };
+
+// A JSON file a sweep wrote (a point's summary.json, the plan); none where
+// it is missing or is not JSON.
+std::optional<nlohmann::json> read_json(const std::filesystem::path& file);
 
 // Checks the folder holds this sweep or none, and claims it (sweep_plan.json).
 // Throws std::invalid_argument where it holds another sweep or something else

@@ -7,6 +7,7 @@
 #include <regex>
 #include <set>
 
+#include "calibrate/calibration_plan.hpp"
 #include "support/run_command.hpp"
 #include "teaching/teaching_runs.hpp"
 
@@ -21,11 +22,17 @@ TEST_CASE("every teaching scenario loads and is run by its tutorial page", "[tea
     std::set<std::string> scenarios;
     for (const auto& entry : fs::directory_iterator(source / "scenarios/teaching"))
         if (entry.path().extension() == ".toml") scenarios.insert(entry.path().filename().string());
-    REQUIRE(scenarios.size() >= 6);  // demos 1 to 5, demo 2 in two files
+    REQUIRE(scenarios.size() >= 8);  // demos 1 to 6, demo 2 in two files, demo 6's calibration
+    const std::string calibration = ".calibration.toml";
     for (const std::string& file : scenarios) {
         INFO(file);
-        const Scenario s = testing::teaching_scenario(file);
-        CHECK(s.name == fs::path(file).stem().string());  // results/<name>/ as the page says
+        if (file.ends_with(calibration)) {  // a calibration (docs/calibration.md), named as its results are
+            const auto plan = calibrate::load_calibration(source / "scenarios/teaching" / file);
+            CHECK(plan.name == file.substr(0, file.size() - calibration.size()));
+        } else {
+            const Scenario s = testing::teaching_scenario(file);
+            CHECK(s.name == fs::path(file).stem().string());  // results/<name>/ as the page says
+        }
         // The page is the one whose number the scenario carries: 02-... -> docs/tutorials/02-*.md.
         bool run_by_a_page = false;
         for (const auto& page : fs::directory_iterator(source / "docs/tutorials"))
