@@ -78,7 +78,9 @@ LabResult tension_test(const Scenario& s, const Specimen& specimen, std::string_
             load_sum_N = 0.0;
             in_sum = 0;
             peak_Pa = std::max(peak_Pa, stress_Pa);
-            if (peak_Pa > 0.0 && stress_Pa < kApartShare * peak_Pa) break;
+            // Apart: bonds have broken and the load has fallen away (the grips'
+            // start, a dashpot's jolt, is no peak to measure from).
+            if (rig.world().bonds.broken_total() > 0 && stress_Pa < kApartShare * peak_Pa) break;
         }
         progress.update("tension", rig.world().time_s, duration_s, k, rig.world());
     }

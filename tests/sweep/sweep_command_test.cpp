@@ -3,6 +3,8 @@
 // bad input is refused with nothing written.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -86,10 +88,17 @@ TEST_CASE("a sweep's points are the runs `soilbin run` makes, whatever the jobs"
     {  // killed in the middle, the same command finishes the rest and writes the same tables
         const fs::path killed = scratch / "killed";
         fs::remove_all(killed);
-        // Six points of a second or more each, one at a time: the kill lands
-        // after a point or two at most, with one running.
-        const auto cut = run_soilbin(sweep_args + " --jobs 1 --out " + killed.string(), "timeout -s KILL 2.5 ");
-        CHECK(cut.exit_code != 0);
+        // One point at a time, the whole process group killed as soon as the
+        // first point has saved its settled bed: the kill lands with that
+        // point running, however fast the machine (the points after a bed
+        // are quick).
+        const std::string cut_command = "cd " + std::string(SOILBIN_SOURCE_DIR) + " && (setsid " + SOILBIN_BINARY +
+                                        " " + sweep_args + " --jobs 1 --out " + killed.string() +
+                                        " > /dev/null 2>&1 & pid=$!; until ls " + killed.string() +
+                                        "/beds/*.bed > /dev/null 2>&1; do sleep 0.001; done; kill -9 "
+                                        "-$pid; wait $pid)";
+        const int cut = std::system(cut_command.c_str());
+        CHECK(cut != 0);
         CHECK_FALSE(fs::exists(killed / "sweep.csv"));
         const auto resumed = run_soilbin(sweep_args + " --jobs 2 --out " + killed.string());
         REQUIRE(resumed.exit_code == 0);
