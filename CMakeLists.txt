@@ -78,6 +78,7 @@ add_library(soilbin_core STATIC
   src/simulation/prepare_packing.cpp
   src/simulation/shared_bed.cpp
   src/simulation/run_simulation.cpp
+  src/simulation/energy_guard.cpp
   src/observers/atomic_file.cpp
   src/observers/summary_json.cpp
   src/observers/timeseries_csv.cpp
@@ -87,6 +88,7 @@ add_library(soilbin_core STATIC
   src/compare/compare_engines.cpp
   src/observers/snapshots.cpp
   src/observers/frames_file.cpp
+  src/observers/vtk_files.cpp
   src/pictures/results_files.cpp
   src/pictures/surface_profile.cpp
   src/pictures/text.cpp
@@ -295,6 +297,9 @@ if(SOILBIN_TESTS)
     tests/lab/tension_test.cpp
     tests/lab/biaxial_test.cpp
     tests/calibrate/calibration_plan_test.cpp
+    tests/cli/bad_input_test.cpp
+    tests/observers/vtk_files_test.cpp
+    tests/simulation/energy_guard_test.cpp
     tests/teaching/calibration_demo_test.cpp
     tests/sweep/sweep_command_test.cpp
   )

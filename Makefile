@@ -2,18 +2,19 @@
 #   make run   install dependencies, build Release, run the default paper scenario
 #   make test  install dependencies, build, run the test suite through ctest
 #   make test-portable  the kernels built without -march=native, and their bit-for-bit tests (CI runs it)
+#   make test-sanitize  the unit tests under AddressSanitizer and UndefinedBehaviorSanitizer (CI runs it)
 #   make bench the engines' speed on the paper scenario (Google Benchmark), not part of make test
 BUILD_DIR ?= build
 SCENARIO  ?= scenarios/paper/two-curved-shanks.toml
 JOBS      ?= $(shell nproc)
 DEBIAN_PACKAGES = build-essential cmake libbox2d-dev libeigen3-dev catch2 libfccp-dev \
                   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libcairo2-dev libpng-dev pkg-config libbenchmark-dev \
-                  libopenmpi-dev openmpi-bin libnlopt-cxx-dev chromium clang-format
+                  libopenmpi-dev openmpi-bin libnlopt-cxx-dev python3-vtk9 chromium clang-format
 # Debian's nodejs and npm, only where no node/npm is installed: a Node.js from
 # elsewhere (NodeSource bundles npm) conflicts with Debian's npm package.
 NODE_PACKAGES = nodejs npm
 
-.PHONY: deps build run test test-portable viewer-test-deps bench clean
+.PHONY: deps build run test test-portable test-sanitize viewer-test-deps bench clean
 
 deps:
 	@missing=$$(for p in $(DEBIAN_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -48,6 +49,16 @@ test-portable: deps
 	cmake -S . -B $(BUILD_DIR)-portable -DCMAKE_BUILD_TYPE=Release -DSOILBIN_NATIVE=OFF
 	cmake --build $(BUILD_DIR)-portable -j $(JOBS) --target soilbin_tests
 	$(BUILD_DIR)-portable/soilbin_tests "[reference],[micro],[symmetry]"
+
+# AddressSanitizer and UndefinedBehaviorSanitizer over the unit tests, in a
+# second build folder (docs/reliability.md; CI runs it). The paper-scale
+# runs are left out: under the sanitizers they take an hour.
+SANITIZE_TESTS = "~[slow]~[teaching]~[mpi]~[viewer]~[docs]~[paper]~[symmetry]~[float]"
+test-sanitize: deps
+	cmake -S . -B $(BUILD_DIR)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSOILBIN_SANITIZE=ON -DSOILBIN_NATIVE=OFF
+	cmake --build $(BUILD_DIR)-sanitize -j $(JOBS) --target soilbin soilbin_tests
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  $(BUILD_DIR)-sanitize/soilbin_tests $(SANITIZE_TESTS)
 
 # Benchmarks (not part of make test): medians of 5 repetitions, interleaved in random order so that
 # the machine's drift spreads over all of them, to bench/results.json.

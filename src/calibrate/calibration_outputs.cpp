@@ -55,7 +55,8 @@ std::string report_md(const CalibrationPlan& plan, const CalibrationResult& resu
           std::to_string(plan.seeds) + " seed(s) each (run.seed = 1.." + std::to_string(plan.seeds) + "), NLopt " +
           optimizer_name(plan.optimizer) + ". ";
     md += result.stop_reason.empty() ? std::string("Still running.") : "Stopped: " + result.stop_reason + ".";
-    if (result.wall_time_s > 0.0) md += " Wall time " + text("%.0f", result.wall_time_s) + " s.";
+    if (result.wall_time_s > 0.0)
+        md += " This invocation took " + text("%.0f", result.wall_time_s) + " s (a resumed one only what it ran).";
     md += "\n\nThe best is evaluation " + std::to_string(result.best) + " (objective " + text("%.4g", best.objective) +
           ").\n\n## Targets\n\n";
     md += "| target | wanted | tolerance | start (mean +/- sd) | best (mean +/- sd) | n | within |\n";

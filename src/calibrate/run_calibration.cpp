@@ -210,11 +210,15 @@ CalibrationResult run_calibration(const CalibrationPlan& plan, const CalibrateOp
     double best = 0.0;
     std::string reason;
     try {
-        switch (opt.optimize(u, best)) {
+        const nlopt::result result = opt.optimize(u, best);
+        switch (result) {
             case nlopt::MAXEVAL_REACHED: reason = "max_evaluations reached"; break;
             case nlopt::XTOL_REACHED: reason = "the steps fell below parameter_tolerance"; break;
             case nlopt::FTOL_REACHED: reason = "the objective stopped improving"; break;
-            default: reason = "the optimizer stopped"; break;
+            case nlopt::SUCCESS: reason = "the optimizer converged (its trust region shrank to its end)"; break;
+            default:
+                reason = "the optimizer stopped (NLopt result " + std::to_string(static_cast<int>(result)) + ")";
+                break;
         }
     } catch (const nlopt::forced_stop&) {
         if (context.error) std::rethrow_exception(context.error);

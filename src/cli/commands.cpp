@@ -16,6 +16,7 @@
 #include "metrics/metrics_table.hpp"
 #include "metrics/recompute_metrics.hpp"
 #include "observers/frames_file.hpp"
+#include "observers/vtk_files.hpp"
 #include "packing/packing.hpp"
 #include "pictures/montage.hpp"
 #include "pictures/render_results.hpp"
@@ -152,6 +153,13 @@ int command_metrics(const Arguments& a) {
     std::fputs(metrics::metrics_table(recomputed.metrics).c_str(), stdout);
     std::fputs(metrics::fabric_table(recomputed.fabric).c_str(), stdout);
     std::printf("metrics: %s\n", (std::filesystem::path(a.results_dir) / "summary.json").string().c_str());
+    return 0;
+}
+
+int command_vtk(const Arguments& a) {
+    const std::size_t frames = frames_to_vtk(a.results_dir);
+    std::printf("vtk: %zu frames in %s (open discs.pvd, bonds.pvd and tools.pvd in ParaView)\n", frames,
+                (std::filesystem::path(a.results_dir) / "vtk").string().c_str());
     return 0;
 }
 
@@ -327,12 +335,37 @@ int command_calibrate(const Arguments& a) {
     return 0;
 }
 
+// --threads and --jobs: a positive integer, said plainly (CLI11's own
+// range check prints the largest double in 300 digits).
+const CLI::Validator kPositiveInteger(
+    [](std::string& text) -> std::string {
+        std::size_t used = 0;
+        long value = 0;
+        try {
+            value = std::stol(text, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != text.size() || text.empty() || value < 1 || value > 4096)
+            return "must be a positive integer (1 to 4096), not '" + text + "'";
+        return "";
+    },
+    "POSITIVE INTEGER");
+
+// The results folder is checked before minutes of settling: a file there
+// would only be found when the results are written.
+void check_out_dir(const std::string& out_dir) {
+    std::error_code ec;
+    if (!out_dir.empty() && std::filesystem::exists(out_dir, ec) && !std::filesystem::is_directory(out_dir, ec))
+        throw std::invalid_argument("--out " + out_dir + " is a file, not a folder: choose a folder for the results");
+}
+
 // What `run` and `compare` both take.
 void add_run_options(CLI::App* command, Arguments& a, const std::string& default_out) {
     command->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
     command->add_option("--out", a.out_dir, "results folder (default " + default_out + ")");
     command->add_option("--set", a.overrides, "override a key: --set run.duration_s=0.1");
-    command->add_option("--threads", a.threads, "worker threads")->check(CLI::PositiveNumber);
+    command->add_option("--threads", a.threads, "worker threads")->check(kPositiveInteger);
     command->add_flag("--quiet", a.quiet, "no progress on stderr");
 }
 
@@ -387,12 +420,15 @@ int soilbin_main(int argc, char** argv) {
     CLI::App* view = app.add_subcommand("view", "write one HTML page that plays a run's frames (run.frames_every_s)");
     view->add_option("results", a.results_dir, "results folder of a run with frames")->required();
     view->add_option("--out", a.view_out, "page to write (default RESULTS/view.html)");
+    CLI::App* vtk = app.add_subcommand(
+        "vtk", "write a finished run's viewer frames as VTK files for ParaView (discs, bonds, tools)");
+    vtk->add_option("results", a.results_dir, "results folder of a run with frames")->required();
     CLI::App* sweep =
         app.add_subcommand("sweep", "run a scenario over a grid of values and seeds; tables with the spread");
     add_run_options(sweep, a, "results/<scenario name>-sweep");
     sweep->add_option("--vary", a.vary, "a key and its values: --vary contact.dc=0.001,0.005,0.05 (repeatable)");
     CLI::Option* seeds = sweep->add_option("--seeds", a.seeds, "seeds per grid point: run.seed = 1..N (default 1)");
-    sweep->add_option("--jobs", a.jobs, "points run at once, each with --threads")->check(CLI::PositiveNumber);
+    sweep->add_option("--jobs", a.jobs, "points run at once, each with --threads")->check(kPositiveInteger);
     sweep->add_option("--engine", a.engine, "reference, plain or box2d");
     sweep->add_flag("--yes", a.yes, "run a grid of over 10,000 points");
     sweep->add_flag("--no-pictures", a.no_pictures, "write the tables only: no plots/, no montage.png");
@@ -403,8 +439,8 @@ int soilbin_main(int argc, char** argv) {
         "calibrate", "fit scenario keys to target numbers of lab tests or bin runs (NLopt, ensemble means over seeds)");
     calibrate->add_option("calibration", a.scenario, "calibration file (TOML; docs/calibration.md)")->required();
     calibrate->add_option("--out", a.out_dir, "results folder (default results/<name>-calibration)");
-    calibrate->add_option("--jobs", a.jobs, "runs at once, each with --threads")->check(CLI::PositiveNumber);
-    calibrate->add_option("--threads", a.threads, "worker threads per run")->check(CLI::PositiveNumber);
+    calibrate->add_option("--jobs", a.jobs, "runs at once, each with --threads")->check(kPositiveInteger);
+    calibrate->add_option("--threads", a.threads, "worker threads per run")->check(kPositiveInteger);
     calibrate->add_option("--engine", a.engine, "reference, plain or box2d");
     calibrate->add_flag("--quiet", a.quiet, "no progress on stderr");
     CLI::App* info = app.add_subcommand("info", "validate a scenario and print its derived quantities");
@@ -417,12 +453,14 @@ int soilbin_main(int argc, char** argv) {
         return app.exit(e) == 0 ? 0 : 2;
     }
     try {
+        check_out_dir(a.out_dir);
         if (run->parsed()) return command_run(a);
         if (compare->parsed()) return command_compare(a);
         if (render->parsed()) return command_render(a);
         if (montage->parsed()) return command_montage(a);
         if (metrics->parsed()) return command_metrics(a);
         if (view->parsed()) return command_view(a);
+        if (vtk->parsed()) return command_vtk(a);
         if (sweep->parsed()) return command_sweep(a, seeds->count() > 0);
         if (calibrate->parsed()) return command_calibrate(a);
         return command_info(a);

@@ -160,6 +160,11 @@ RunSettings read_run(TomlReader& r, bool lab_test) {
                                            kNonNegative, run.global_damping_per_s);
     run.frames_every_s = optional_or(r, "run.frames_every_s", "s, interval of the viewer's frames, 0: none",
                                      kNonNegative, run.frames_every_s);
+    run.vtk_every_s = optional_or(r, "run.vtk_every_s", "s, interval of the VTK frames for ParaView, 0: none",
+                                  kNonNegative, run.vtk_every_s);
+    if (run.vtk_every_s > 0.0 && run.dt_s > 0.0 && run.vtk_every_s < run.dt_s)
+        r.error_at("run.vtk_every_s", "run.vtk_every_s = " + number_text(run.vtk_every_s) +
+                                          " must be 0 (no VTK frames) or at least run.dt_s = " + number_text(run.dt_s));
     // A frame is taken at a step, so frames closer than a step would repeat one.
     if (run.frames_every_s > 0.0 && run.dt_s > 0.0 && run.frames_every_s < run.dt_s)
         r.error_at("run.frames_every_s", "run.frames_every_s = " + number_text(run.frames_every_s) +
@@ -789,6 +794,8 @@ ScenarioError::ScenarioError(std::vector<std::string> messages_in)
 
 std::string read_scenario_text(const fs::path& file) {
     std::error_code ec;
+    if (fs::is_directory(file, ec))
+        throw ScenarioError({file.string() + ": is a directory, not a scenario file (a .toml under scenarios/)"});
     if (!fs::is_regular_file(file, ec)) throw ScenarioError({file.string() + ": no such scenario file"});
     std::ifstream in(file, std::ios::binary);
     std::ostringstream text;

@@ -28,6 +28,8 @@ struct RunSettings {
     // Interval of the frames the viewer plays (frames.bin, docs/viewer.md);
     // 0: no frames.
     double frames_every_s = 0.0;
+    // Interval of the VTK frames for ParaView (vtk/, *.pvd; docs/outputs.md); 0: none.
+    double vtk_every_s = 0.0;
 };
 
 struct BinSettings {

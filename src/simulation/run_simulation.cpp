@@ -16,8 +16,10 @@
 #include "observers/snapshots.hpp"
 #include "observers/summary_json.hpp"
 #include "observers/timeseries_csv.hpp"
+#include "observers/vtk_files.hpp"
 #include "observers/wall_clock.hpp"
 #include "scenario/derived.hpp"
+#include "simulation/energy_guard.hpp"
 #include "simulation/prepare_packing.hpp"
 #include "simulation/shared_bed.hpp"
 
@@ -79,13 +81,20 @@ EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const 
     snapshots.observe(engine->world(), s.run.dt_s);
     FramesRecorder frames(s, engine->world());
     frames.observe(engine->world(), s.run.dt_s);
+    const EnergyGuard guard(s, engine->world());
+    VtkRecorder vtk(s, engine->world(), options.out_dir);
+    vtk.observe(engine->world(), s.run.dt_s);
     for (std::int64_t k = 1; k <= steps; ++k) {
         const bool sampled = k % sample_every == 0 || k == steps;
         engine->keep_disc_loads(sampled);  // the time series reads the discs' loads, nothing else does
         engine->step();
-        if (sampled) timeseries.sample(engine->world());
+        if (sampled) {
+            timeseries.sample(engine->world());
+            guard.check(engine->world(), timeseries.last_kinetic_energy_J());
+        }
         snapshots.observe(engine->world(), s.run.dt_s);
         frames.observe(engine->world(), s.run.dt_s);
+        vtk.observe(engine->world(), s.run.dt_s);
         progress.update(phase, engine->world().time_s, s.run.duration_s, k, engine->world());
     }
     timing.wall_time_s = seconds_since(run_start);
@@ -102,6 +111,7 @@ EngineRun run_prepared(const Scenario& s, std::unique_ptr<Engine> engine, const 
     write_file_atomically(out / "timeseries.csv", timeseries.csv());
     snapshots.write(out);
     frames.write(out);
+    vtk.finish();
     write_file_atomically(out / "summary.json", run.summary.dump(2) + "\n");
     progress.message(phase + ": " + std::to_string(steps) + " steps in " + std::to_string(timing.wall_time_s) + " s, " +
                      std::to_string(static_cast<long long>(run.summary["particle_steps_per_second"].get<double>())) +

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "lab/lab_runs.hpp"
+#include "scenario/load_scenario.hpp"
 
 using namespace soilbin;
 
@@ -56,4 +57,40 @@ TEST_CASE("lab bending: doubling every spring doubles the beam's stiffness", "[l
                                              "contact.ks_N_per_m=1.8e5"})["stiffness_N_per_m"]
                           .get<double>();
     CHECK(k2 / k1 == Approx(2.0).epsilon(0.05));
+}
+
+TEST_CASE("a lab scenario refuses what a lab test has no use for, naming the key", "[lab][scenario]") {
+    const std::string soil = std::string(R"(
+[packing]
+kind = "grown"
+diameters_m = [0.008, 0.007]
+masses_kg = [0.0302, 0.0230]
+fractions = [0.05, 0.95]
+)") + testing::kTable2Contact;
+    const auto errors = [&](const std::string& head) {
+        try {
+            load_scenario_from_string("name = \"lab\"\n" + head + soil, "lab.toml");
+        } catch (const ScenarioError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const std::string run = "[run]\ndt_s = 4e-5\n";
+    const std::string biaxial =
+        "[lab]\nkind = \"biaxial\"\nspecimen_width_m = 0.1\nspecimen_height_m = 0.2\n"
+        "strain_rate_per_s = 0.1\nmax_strain = 0.1\n";
+    CHECK(errors(run + biaxial + "confining_pressures_Pa = [1e4, 2e4, 4e4]\n").empty());
+    CHECK_THAT(errors(run + biaxial + "confining_pressures_Pa = [1e4, 2e4]\n"),
+               Catch::Contains("a Mohr-Coulomb fit needs at least 3"));
+    CHECK_THAT(
+        errors("[run]\ndt_s = 4e-5\nduration_s = 1.0\n" + biaxial + "confining_pressures_Pa = [1e4, 2e4, 4e4]\n"),
+        Catch::Contains("run.duration_s: a lab test runs until its loading ends"));
+    CHECK_THAT(
+        errors(run + "[bin]\nwidth_m = 1.0\ndepth_m = 0.4\n" + biaxial + "confining_pressures_Pa = [1e4, 2e4, 4e4]\n"),
+        Catch::Contains("bin: a lab test has no bin and no tools"));
+    CHECK_THAT(errors(run + "[lab]\nkind = \"bending\"\nspecimen_width_m = 0.15\nspecimen_height_m = 0.05\n"
+                            "span_m = 0.2\nloading_velocity_m_per_s = 0.002\nmax_deflection_m = 0.005\n"),
+               Catch::Contains("lab.span_m = 0.2 must be less than lab.specimen_width_m = 0.15"));
+    CHECK_THAT(errors(run + "[lab]\nkind = \"bend\"\nspecimen_width_m = 0.15\nspecimen_height_m = 0.05\n"),
+               Catch::Contains("bending"));
 }
