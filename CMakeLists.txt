@@ -22,6 +22,9 @@ option(SOILBIN_NATIVE "Optimise the kernels for the building machine's CPU (-mar
 # with SOILBIN_NATIVE on: to compile a vector path this machine cannot run.
 set(SOILBIN_KERNEL_ARCH "native" CACHE STRING "the -march of the kernels' files when SOILBIN_NATIVE is on")
 option(SOILBIN_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+# libFuzzer targets for the scenario loader and the packing reader (clang
+# only; docs/reliability.md): every file built for fuzzing, with the sanitizers.
+option(SOILBIN_FUZZ "Build the libFuzzer targets (needs clang: CXX=clang++-14)" OFF)
 
 find_package(box2d 2.4 REQUIRED)
 find_package(tomlplusplus REQUIRED)
@@ -41,6 +44,10 @@ pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 if(SOILBIN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SOILBIN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -215,6 +222,14 @@ endif()
 
 add_executable(soilbin src/cli/main.cpp)
 target_link_libraries(soilbin PRIVATE soilbin_core)
+
+if(SOILBIN_FUZZ)
+  foreach(target scenario packing)
+    add_executable(soilbin_fuzz_${target} tests/fuzz/${target}_fuzz.cpp)
+    target_link_libraries(soilbin_fuzz_${target} PRIVATE soilbin_core)
+    target_link_options(soilbin_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
 
 # `make bench` (Google Benchmark): built only on request, never by `make test`.
 find_package(benchmark QUIET)

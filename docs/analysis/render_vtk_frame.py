@@ -4,7 +4,7 @@ ParaView would show it: the discs as grey circles, the intact bonds thin
 grey, the broken ones coloured by failure mode (tensile vermilion, shear-
 compression blue, shear-tension green, the pictures' palette), the tools
 dark. Needs Debian's python3-vtk9 and, without a display, xvfb-run:
-  xvfb-run -a docs/analysis/render_vtk_frame.py RESULTS_DIR OUT.png [FRAME]
+  xvfb-run -a docs/analysis/render_vtk_frame.py RESULTS_DIR OUT.png|OUT.jpg [FRAME]
 FRAME is the frame's index in the collections (default: the last)."""
 import sys
 import xml.etree.ElementTree as ET
@@ -79,7 +79,7 @@ window = vtk.vtkRenderWindow()
 window.SetOffScreenRendering(1)
 window.AddRenderer(renderer)
 x0, x1, y0, y1, _, _ = discs.GetBounds()
-width = 1600
+width = 1200
 window.SetSize(width, int(width * (y1 - y0 + 0.06) / (x1 - x0 + 0.02)))
 camera = renderer.GetActiveCamera()
 camera.ParallelProjectionOn()
@@ -90,7 +90,9 @@ window.Render()
 grab = vtk.vtkWindowToImageFilter()
 grab.SetInput(window)
 grab.Update()
-writer = vtk.vtkPNGWriter()
+writer = vtk.vtkJPEGWriter() if out.endswith(".jpg") else vtk.vtkPNGWriter()
+if out.endswith(".jpg"):
+    writer.SetQuality(75)  # a paper bin's 20,000 bonds compress poorly as PNG
 writer.SetFileName(out)
 writer.SetInputConnection(grab.GetOutputPort())
 writer.Write()

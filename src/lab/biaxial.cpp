@@ -23,6 +23,7 @@ enum Platens : std::size_t { bottom, top, left, right };
 // of the confining pressure for kSteadyFor_s, or after kMaxConsolidation_s.
 constexpr double kSteadyShare = 0.02, kSteadyFor_s = 0.02, kMaxConsolidation_s = 0.5;
 constexpr double kFollow_s = 0.01;
+constexpr double kModulusFrom = 0.1, kModulusTo = 0.5;
 
 // The specimen's size between the platens at their current offsets.
 struct Size {
@@ -150,6 +151,7 @@ LabResult biaxial_test(const Scenario& s, const Specimen& specimen, std::string_
         const std::int64_t steps = std::llround(duration_s / s.run.dt_s);
         rig.reset_means();
         const double t0 = rig.world().time_s;
+        const std::size_t first_row = result.curve.rows.size();
         double peak_q = -INFINITY, peak_s1 = NAN, peak_s3 = NAN, peak_strain = NAN, sum_s3 = 0.0;
         std::size_t samples = 0;
         for (std::int64_t j = 1; j <= steps; ++j) {
@@ -175,6 +177,19 @@ LabResult biaxial_test(const Scenario& s, const Specimen& specimen, std::string_
         }
         peak_sigma3.push_back(peak_s3);
         peak_sigma1.push_back(peak_s1);
+        // The modulus: the deviator's slope against the axial strain over its
+        // linear part, up to half the peak (the seating of the platens on the
+        // specimen's rough top is over by a tenth of it).
+        std::vector<double> fit_strain, fit_deviator;
+        for (std::size_t row = first_row; row < result.curve.rows.size(); ++row) {
+            const double q = result.curve.rows[row][6], strain = result.curve.rows[row][2];
+            if (strain > peak_strain) break;
+            if (q >= kModulusFrom * peak_q && q <= kModulusTo * peak_q) {
+                fit_strain.push_back(strain);
+                fit_deviator.push_back(q);
+            }
+        }
+        const Line modulus = fit_line(fit_strain, fit_deviator);
         tests.push_back({{"confining_Pa", confining_Pa},
                          {"consolidation_s", consolidation_s},
                          {"peak_deviator_Pa", peak_q},
@@ -182,6 +197,7 @@ LabResult biaxial_test(const Scenario& s, const Specimen& specimen, std::string_
                          {"sigma3_at_peak_Pa", peak_s3},
                          {"sigma3_mean_Pa", sum_s3 / static_cast<double>(std::max<std::size_t>(1, samples))},
                          {"axial_strain_at_peak", peak_strain},
+                         {"modulus_Pa", modulus.slope},
                          {"bonds_broken", rig.world().bonds.broken_total() - bonds_before}});
         result.final_world = rig.world();
     }

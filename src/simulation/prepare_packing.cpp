@@ -52,6 +52,7 @@ bool settle(Engine& engine, const Scenario& s, double max_time_s, std::optional<
     const PackingSettings& p = s.packing;
     engine.set_controls(settling(s, p.settle_damping_per_s, friction_deg));
     const auto max_steps = static_cast<std::int64_t>(std::ceil(max_time_s / s.run.dt_s));
+    if (max_steps == 0) return true;  // nothing asked to settle: the bed is taken as it is
     const std::int64_t min_steps = max_steps / 4;
     const double n = static_cast<double>(std::max<std::size_t>(1, engine.world().discs.size()));
     for (std::int64_t k = 0; k < max_steps; ++k) {

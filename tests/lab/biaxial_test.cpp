@@ -1,7 +1,9 @@
-// The lab's biaxial test on small disordered specimens: a bed's friction
-// angle grows with the elements' friction, and the confining pressure is
-// what the servo-controlled walls hold.
+// The lab's biaxial test: on a disordered bed, the friction angle grows with
+// the elements' friction and the servo-controlled walls hold the confining
+// pressure; on a bonded lattice, the modulus is the lattice formula's.
 #include <catch2/catch.hpp>
+
+#include <cmath>
 
 #include "lab/lab_runs.hpp"
 
@@ -58,5 +60,72 @@ TEST_CASE("lab biaxial: a cohesionless bed's friction angle grows with the eleme
         const double confining = test["confining_Pa"].get<double>();
         CHECK(test["sigma3_mean_Pa"].get<double>() == Approx(confining).epsilon(0.02));
         CHECK(test["peak_deviator_Pa"].get<double>() > 0.0);
+    }
+}
+
+namespace {
+
+// A triangular lattice of 7 mm discs, 15 across, every neighbour bonded (a
+// spacing 1 um less than a diameter, bonded as it lies: no gravity, no
+// settling), frictionless, with k_t = k_np so that the bonds are one linear
+// spring whichever way they are loaded.
+std::string bonded_lattice(double ks_N_per_m) {
+    return R"(
+name = "lab-lattice-biaxial"
+[run]
+dt_s = 4.0e-5
+gravity_m_per_s2 = 0.0
+output_every_s = 0.0002
+[lab]
+kind = "biaxial"
+specimen_width_m = 0.105
+specimen_height_m = 0.28
+confining_pressures_Pa = [20.0e3, 40.0e3, 80.0e3]
+strain_rate_per_s = 0.05
+max_strain = 0.004
+[packing]
+kind = "lattice"
+diameters_m = [0.007]
+masses_kg = [0.0230]
+fractions = [1.0]
+spacing_m = 0.006999
+settle_s = 0.0
+[contact]
+kn_N_per_m = 9.0e5
+kt_N_per_m = 9.0e5
+friction_deg = 0.0
+cohesion_N = 65.9
+dc = 0.005
+ks_N_per_m = )" +
+           std::to_string(ks_N_per_m) + "\n";
+}
+
+// The modulus the platens see: the lattice's E = 2 sqrt(3) k_n (k_n + k_s) /
+// (3 k_n + k_s) per unit thickness (affine deformation), in series with the
+// contacts of the 15 discs against each platen (k_n each), over the height
+// H between the platens, width W and thickness a.
+double lattice_modulus_Pa(double kn, double ks, double height_m) {
+    const double e_sheet = 2.0 * std::sqrt(3.0) * kn * (kn + ks) / (3.0 * kn + ks), w = 0.105, a = 0.15;
+    const double compliance = height_m / (e_sheet * w) + 2.0 / (15.0 * kn);
+    return height_m / (a * w * compliance);
+}
+
+}  // namespace
+
+TEST_CASE("lab biaxial: a bonded lattice's modulus is the lattice formula's", "[lab]") {
+    const nlohmann::json soft = testing::run_lab_test(bonded_lattice(9.0e4), "lattice-ks-tenth");
+    const nlohmann::json stiff = testing::run_lab_test(bonded_lattice(9.0e5), "lattice-ks-equal");
+    const double height_m = soft["specimen"]["height_m"].get<double>();
+    for (std::size_t t = 0; t < 3; ++t) {
+        const double e_soft = soft["tests"][t]["modulus_Pa"].get<double>();
+        const double e_stiff = stiff["tests"][t]["modulus_Pa"].get<double>();
+        // Measured 6.5 MPa against 6.95 MPa: the lattice's edges, where every
+        // other row stops half a disc short of the walls, are a little softer.
+        CHECK(e_soft == Approx(lattice_modulus_Pa(9.0e5, 9.0e4, height_m)).epsilon(0.10));
+        // The shear springs' share, which the edges do not change: within 3 %.
+        CHECK(e_stiff / e_soft ==
+              Approx(lattice_modulus_Pa(9.0e5, 9.0e5, height_m) / lattice_modulus_Pa(9.0e5, 9.0e4, height_m))
+                  .epsilon(0.03));
+        CHECK(soft["tests"][t]["bonds_broken"] == 0);
     }
 }
