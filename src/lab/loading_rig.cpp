@@ -6,7 +6,8 @@
 namespace soilbin::lab {
 
 LoadingRig::LoadingRig(const Scenario& frame, World world, std::string_view engine)
-    : engine_(make_engine(engine, frame, std::move(world))),
+    : frame_(frame),
+      engine_(make_engine(engine, frame_, std::move(world))),
       dt_s_(frame.run.dt_s),
       force_sums_N_(engine_->world().tools.size()) {}
 

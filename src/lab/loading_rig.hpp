@@ -13,6 +13,7 @@ namespace soilbin::lab {
 
 class LoadingRig {
 public:
+    // Keeps its own copy of the frame: an engine holds on to its scenario.
     LoadingRig(const Scenario& frame, World world, std::string_view engine);
 
     // One time step; adds each platen's force (the soil's on it) to its mean.
@@ -30,6 +31,7 @@ public:
     double dt_s() const { return dt_s_; }
 
 private:
+    Scenario frame_;  // before engine_, which refers to it
     std::unique_ptr<Engine> engine_;
     double dt_s_;
     std::vector<Vec2> force_sums_N_;

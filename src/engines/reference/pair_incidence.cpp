@@ -51,7 +51,9 @@ void PairIncidence::rebuild(const NeighbourList& list, std::size_t discs, std::s
 #pragma omp single
         {
             for (std::size_t g = 0; g < groups; ++g) row_start_[g + 1] += row_start_[g];
-            resize_with_room(row_slots_, row_start_[groups]);
+            // At least one slot: row_slots() then points into an array even
+            // where no disc has a pair (an offset on a null pointer is undefined).
+            resize_with_room(row_slots_, std::max<std::size_t>(row_start_[groups], 1));
         }
         std::fill(row_slots_.begin() + static_cast<std::ptrdiff_t>(row_start_[g0]),
                   row_slots_.begin() + static_cast<std::ptrdiff_t>(row_start_[g1]), no_pair);
