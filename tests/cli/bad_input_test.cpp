@@ -31,7 +31,7 @@ std::string packing_scenario(const std::string& name, const std::string& rows) {
 
 }  // namespace
 
-TEST_CASE("--threads and --jobs must be positive integers, and say so plainly", "[cli]") {
+TEST_CASE("the options --threads and --jobs must be positive integers, and say so plainly", "[cli]") {
     for (const char* bad : {"0", "abc", "-3", "2.5"}) {
         const auto r = run_soilbin("run " + demo1 + " --threads " + bad);
         CHECK(r.exit_code == 2);
@@ -43,7 +43,7 @@ TEST_CASE("--threads and --jobs must be positive integers, and say so plainly", 
     CHECK_THAT(jobs.output, Catch::Contains("--jobs: must be a positive integer"));
 }
 
-TEST_CASE("--out naming a file is refused before anything runs", "[cli]") {
+TEST_CASE("an --out naming a file is refused before anything runs", "[cli]") {
     fs::create_directories(scratch);
     const fs::path file = scratch / "a-file";
     std::ofstream(file) << "not a folder\n";
