@@ -89,8 +89,10 @@ private:
         sweep::SweepOptions so;
         std::string stem = target.scenario.stem().string();
         for (std::size_t u = 0; u < t; ++u)
-            if (plan_.targets[u].scenario == target.scenario && plan_.targets[u].sets != target.sets)
-                stem += "-" + std::to_string(t);
+            if (plan_.targets[u].scenario == target.scenario && plan_.targets[u].sets != target.sets) {
+                stem += "-" + std::to_string(t);  // the same scenario with other sets: a folder of its own
+                break;
+            }
         so.out_dir = folder / stem;
         so.engine = options_.engine;
         so.jobs = options_.jobs;

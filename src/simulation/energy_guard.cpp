@@ -32,17 +32,18 @@ std::string text(double v) {
 EnergyGuard::EnergyGuard(const Scenario& s, const World& start)
     : gravity_m_per_s2_(s.run.gravity_m_per_s2), floor_y_m_(-s.bin.depth_m), dt_s_(s.run.dt_s) {
     const Discs& d = start.discs;
-    for (std::size_t k = 0; k < d.size(); ++k)
+    for (std::size_t k = 0; k < d.size(); ++k) {
         potential_J_ += d.m_kg[k] * gravity_m_per_s2_ * std::max(0.0, d.y_m[k] - floor_y_m_);
+        // A prescribed disc keeps its velocity: its energy is the run's from the start.
+        if (d.prescribed[k])
+            potential_J_ += 0.5 * d.m_kg[k] * (d.vx_m_per_s[k] * d.vx_m_per_s[k] + d.vy_m_per_s[k] * d.vy_m_per_s[k]);
+    }
 }
 
 void EnergyGuard::check(const World& w, double kinetic_energy_J) const {
     const Discs& d = w.discs;
     double given_J = potential_J_;
     for (const Tool& tool : w.tools) given_J += std::fabs(tool.work_on_soil_J);
-    for (std::size_t k = 0; k < d.size(); ++k)
-        if (d.prescribed[k])
-            given_J += 0.5 * d.m_kg[k] * (d.vx_m_per_s[k] * d.vx_m_per_s[k] + d.vy_m_per_s[k] * d.vy_m_per_s[k]);
     const double bound_J = kFactor * given_J + kFloor_J;
     if (std::isfinite(kinetic_energy_J) && kinetic_energy_J <= bound_J) return;
     const std::size_t k = worst_disc(d);

@@ -22,7 +22,7 @@ public:
 
 private:
     double gravity_m_per_s2_, floor_y_m_, dt_s_;
-    double potential_J_ = 0.0;  // the bed's weight above the floor at t = 0
+    double potential_J_ = 0.0;  // the bed's weight above the floor at t = 0, and the prescribed discs' energy
 };
 
 }  // namespace soilbin
