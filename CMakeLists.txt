@@ -79,6 +79,8 @@ add_library(soilbin_core STATIC
   src/engines/plain/plain_engine.cpp
   src/engines/make_engine.cpp
   src/engines/box2d/box2d_engine.cpp
+  src/engines/box2d/broadphase_pairs.cpp
+  src/engines/box2d/disc_pair_list.cpp
   src/engines/common/disc_loads.cpp
   src/engines/common/close_pairs.cpp
   src/simulation/grow_bed.cpp
@@ -273,6 +275,8 @@ if(SOILBIN_TESTS)
     tests/engines/reference/rigid_neighbours_test.cpp
     tests/engines/reference/mirror_symmetry_test.cpp
     tests/engines/plain/plain_engine_test.cpp
+    tests/engines/box2d/box2d_engine_test.cpp
+    tests/engines/box2d/disc_pair_list_test.cpp
     tests/engines/plain/same_bits_test.cpp
     tests/simulation/paper_scenarios_test.cpp
     tests/simulation/float_cases_test.cpp

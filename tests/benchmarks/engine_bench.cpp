@@ -113,7 +113,9 @@ const char* const kPaper = "scenarios/paper/two-curved-shanks.toml";
 void BM_reference_paper(benchmark::State& state) {
     run_engine(state, kPaper, "reference", 1000, static_cast<int>(state.range(0)));
 }
-void BM_box2d_paper(benchmark::State& state) { run_engine(state, kPaper, "box2d", 50, 1); }
+void BM_box2d_paper(benchmark::State& state) {
+    run_engine(state, kPaper, "box2d", 200, static_cast<int>(state.range(0)));
+}
 void BM_reference_scaling(benchmark::State& state) {
     static const char* const series[] = {"scenarios/scaling/13k.toml", "scenarios/scaling/52k.toml",
                                          "scenarios/scaling/210k.toml"};
@@ -135,7 +137,13 @@ BENCHMARK(BM_reference_paper)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);
-BENCHMARK(BM_box2d_paper)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_box2d_paper)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 // Arg: 0, 1, 2 for the 13k, 52k and 210k bins (scenarios/scaling/).
 BENCHMARK(BM_reference_scaling)
     ->ArgName("bin")

@@ -45,7 +45,9 @@ TEST_CASE("the box2d engine runs the same scenario and reports what is its own",
     const auto summary = nlohmann::json::parse(read_text((out / "summary.json").string()));
     CHECK(summary["engine"] == "box2d");
     CHECK(summary["engine_details"]["units_per_m"] == 1000.0);
-    CHECK(summary["engine_details"]["box2d_contacts_last_step"].get<int>() > summary["elements"].get<int>());
+    // A packed bed lists more disc pairs than discs; Box2D's own contacts are the walls' and tools' alone.
+    CHECK(summary["engine_details"]["disc_pairs_listed"].get<int>() > summary["elements"].get<int>());
+    CHECK(summary["engine_details"]["box2d_contacts_last_step"].get<int>() < summary["elements"].get<int>());
     const auto unknown = run_soilbin("run " + small_bin + " --engine chipmunk --out " + (scratch / "x").string());
     CHECK(unknown.exit_code == 2);
     CHECK_THAT(unknown.output, Catch::Contains("unknown engine"));

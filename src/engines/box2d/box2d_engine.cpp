@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "engines/box2d/fixture_tags.hpp"
 #include "geometry/rigid_surfaces.hpp"
 #include "motion/motion.hpp"
 #include "observers/wall_clock.hpp"
@@ -11,21 +12,9 @@
 
 namespace soilbin::box2d {
 
-namespace {
-
-// What a fixture stands for, packed into its user data.
-enum class Part : std::uintptr_t { disc = 1, tool = 2, wall = 3 };
-
-std::uintptr_t tag(Part part, std::size_t index) {
-    return (static_cast<std::uintptr_t>(part) << 40) | static_cast<std::uintptr_t>(index);
-}
-Part part_of(b2Fixture* f) { return static_cast<Part>(f->GetUserData().pointer >> 40); }
-std::size_t index_of(b2Fixture* f) { return f->GetUserData().pointer & ((std::uintptr_t{1} << 40) - 1); }
-
-}  // namespace
-
-// Box2D must not answer contacts itself: every touching contact is disabled
-// before its solver sees it (the flag is set again on each update).
+// Box2D must not answer contacts itself: every touching contact (walls and
+// tools; disc pairs get none) is disabled before its solver sees it (the flag
+// is set again on each update).
 class Box2dEngine::Listener final : public b2ContactListener {
 public:
     void PreSolve(b2Contact* contact, const b2Manifold*) override { contact->SetEnabled(false); }
@@ -41,7 +30,8 @@ Box2dEngine::Box2dEngine(const Scenario& scenario, World world, const UnitScale&
       scale_(scale),
       laws_(contact_laws(scenario, world_.tools)),
       dt_s_(scenario.run.dt_s),
-      loads_(scenario.contact.damping == DampingScheme::implicit_per_disc),
+      implicit_damping_(scenario.contact.damping == DampingScheme::implicit_per_disc),
+      loads_(implicit_damping_),
       listener_(std::make_unique<Listener>()) {
     start_tool_velocities(world_, dt_s_);
 
@@ -51,14 +41,11 @@ Box2dEngine::Box2dEngine(const Scenario& scenario, World world, const UnitScale&
         bonds_of_disc_[world_.bonds.first(b)].push_back(static_cast<std::int32_t>(b));
         bonds_of_disc_[world_.bonds.second(b)].push_back(static_cast<std::int32_t>(b));
     }
-    bond_history_.resize(world_.bonds.size());
-    for (std::size_t b = 0; b < world_.bonds.size(); ++b)  // each bond's spring as handed over (bond_table.hpp)
-        bond_history_[b] = History{world_.bonds.shear_spring_N(static_cast<std::int32_t>(b)), world_.step};
-    bond_evaluated_step_.assign(world_.bonds.size(), -1);
     wall_history_.assign(kWallCount, std::vector<History>(n));
     tool_history_.assign(world_.tools.size(), std::vector<History>(n));
-    tool_seen_step_.assign(world_.tools.size(), std::vector<std::int64_t>(n, -1));
+    loads_.begin_step(world_.discs);  // sized once; each step sets every sum afresh
     create_bodies();
+    list_pairs();
 }
 
 Box2dEngine::~Box2dEngine() = default;
@@ -67,6 +54,7 @@ void Box2dEngine::create_bodies() {
     b2world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));  // gravity comes with the bond layer's loads
     b2world_->SetAllowSleeping(false);                         // a sleeping body would drop the forces applied to it
     b2world_->SetContinuousPhysics(false);
+    b2world_->SetWarmStarting(false);  // no constraint carries an impulse (see join_discs_in_one_island)
     b2world_->SetContactListener(listener_.get());
 
     const Discs& d = world_.discs;
@@ -94,6 +82,8 @@ void Box2dEngine::create_bodies() {
         body->SetMassData(&mass);
         disc_bodies_.push_back(body);
     }
+
+    join_discs_in_one_island();
 
     for (std::size_t t = 0; t < world_.tools.size(); ++t) {
         const Tool& tool = world_.tools[t];
@@ -134,9 +124,47 @@ void Box2dEngine::create_bodies() {
         fixture.userData.pointer = tag(Part::wall, static_cast<std::size_t>(w));
         walls->CreateFixture(&fixture);
     }
-    // A step of zero length only finds the contacts, so that the first real
-    // step already sees every touching pair.
+    broadphase_.attach(*b2world_, disc_bodies_);
+    b2world_->SetContactFilter(&broadphase_);
+}
+
+// Box2D 2.4.1 solves each island on its own, with seven reads of the clock
+// for its profile: with no contact enabled, every disc would be an island of
+// its own, and the clock alone would cost more than the integration. A chain
+// of friction joints of zero strength (maximum force and torque 0) makes the
+// discs one island. The joints do nothing: Box2D steps with no velocity or
+// position iterations, so it never asks them for an impulse, and warm
+// starting is off, so none is carried; they still let their discs collide
+// (collideConnected), so the broad phase reports their pairs. A run gives the
+// same bits with and without the chain (measured on the paper bed).
+void Box2dEngine::join_discs_in_one_island() {
+    for (std::size_t k = 1; k < disc_bodies_.size(); ++k) {
+        b2FrictionJointDef chain;
+        chain.bodyA = disc_bodies_[k - 1];
+        chain.bodyB = disc_bodies_[k];
+        chain.collideConnected = true;
+        chain.maxForce = 0.0f;
+        chain.maxTorque = 0.0f;
+        b2world_->CreateJoint(&chain);
+    }
+}
+
+// Every bond to begin with (with the spring it was handed over with,
+// bond_table.hpp); then a step of zero length has the broad phase report
+// every overlapping pair, so that the first real step already sees them all,
+// and the broken bonds apart are dropped.
+void Box2dEngine::list_pairs() {
+    std::vector<DiscPairList::Pair> bonds;
+    for (std::size_t b = 0; b < world_.bonds.size(); ++b) {
+        const auto bond = static_cast<std::int32_t>(b);
+        bonds.push_back({world_.bonds.first(bond), world_.bonds.second(bond), bond, world_.bonds.shear_spring_N(bond)});
+    }
+    std::sort(bonds.begin(), bonds.end(),
+              [](const auto& a, const auto& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+    pairs_.reset(world_.discs.size(), std::move(bonds));
+    broadphase_.watch(&pairs_);
     b2world_->Step(0.0f, 1, 1);
+    refresh_pairs();
 }
 
 double& Box2dEngine::history(History& h) {
@@ -153,130 +181,197 @@ std::int32_t Box2dEngine::bond_between(std::int32_t i, std::int32_t j) const {
 
 void Box2dEngine::step() {
     const auto layer_start = std::chrono::steady_clock::now();
-    loads_.begin_step(world_.discs);
+    const auto n = static_cast<std::ptrdiff_t>(world_.discs.size());
     clear_tool_loads(world_);
-    loads_.add_body_loads(world_.discs, scenario_.run.gravity_m_per_s2, scenario_.run.global_damping_per_s);
-    add_bond_loads();
-    add_contact_loads();
-    loads_.publish(world_.discs);
-    apply_loads();
+    outcomes_.resize(pairs_.size());
+    std::size_t touching = 0;
+    bool any_failed = false;
+#pragma omp parallel
+    {
+        evaluate_pairs(touching, any_failed);
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t k = 0; k < n; ++k) sum_pair_loads(static_cast<std::size_t>(k));
+    }
+    world_.touching_pairs = touching;
+    if (any_failed) record_failures();
+    add_rigid_contacts();
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k) apply_loads(static_cast<std::size_t>(k));
+    steer_tools();
     bond_layer_time_s_ += seconds_since(layer_start);
 
     const auto box2d_start = std::chrono::steady_clock::now();
-    b2world_->Step(static_cast<float>(dt_s_), 1, 1);
+    b2world_->Step(static_cast<float>(dt_s_), 0, 0);  // no constraint to iterate: the bond layer gave every force
     box2d_time_s_ += seconds_since(box2d_start);
 
-    sync_discs();
+    const auto sync_start = std::chrono::steady_clock::now();
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k) sync_disc(static_cast<std::size_t>(k));
+    refresh_pairs();
     advance_tools_and_clock(world_, dt_s_, false);
+    bond_layer_time_s_ += seconds_since(sync_start);
 }
 
-// Intact bonds come from the bond table, whether their discs touch or not:
-// Box2D reports only touching pairs, and a bond in tension does not touch.
-void Box2dEngine::add_bond_loads() {
-    for (std::size_t b = 0; b < world_.bonds.size(); ++b) {
-        if (!world_.bonds.intact(static_cast<std::int32_t>(b))) continue;
-        bond_evaluated_step_[b] = world_.step;
-        loads_.add_disc_pair(laws_.soil, world_.discs, world_.bonds, world_.bonds.first(b), world_.bonds.second(b),
-                             static_cast<std::int32_t>(b), history(bond_history_[b]), world_.time_s, dt_s_);
+// Each listed pair through the law (eqs. 1-10), from the positions at the
+// start of the step, into its own slot; a bond that breaks is recorded after
+// the loop, so that no thread reads a bond's state while another writes it.
+// Called inside the parallel region.
+void Box2dEngine::evaluate_pairs(std::size_t& touching, bool& any_failed) {
+    const Discs& d = world_.discs;
+    const std::int32_t *first = pairs_.first(), *second = pairs_.second(), *bond = pairs_.bond();
+    double* es = pairs_.springs_N();
+    const auto m = static_cast<std::ptrdiff_t>(pairs_.size());
+    std::size_t touching_here = 0;
+    bool failed_here = false;
+#pragma omp for schedule(static) nowait
+    for (std::ptrdiff_t p = 0; p < m; ++p) {
+        bool intact = bond[p] >= 0 && world_.bonds.intact(bond[p]);
+        ContactOutcome c;
+        PairOutcome& o = outcomes_[static_cast<std::size_t>(p)];
+        o.acts = evaluate_disc_pair(laws_.soil, d, first[p], second[p], intact, es[p], dt_s_, c);
+        o.failed = o.acts ? c.force.failed : bonds::FailureMode::none;
+        o.nx = c.frame.n.x, o.ny = c.frame.n.y;
+        o.fn_N = c.force.fn_N, o.fs_N = c.force.fs_N;
+        o.cn_Ns_per_m = c.force.cn_Ns_per_m, o.cs_Ns_per_m = c.force.cs_Ns_per_m;
+        touching_here += o.acts && c.touching;
+        failed_here |= o.failed != bonds::FailureMode::none;
     }
+#pragma omp critical(box2d_pair_tally)
+    {
+        touching += touching_here;
+        any_failed |= failed_here;
+    }
+#pragma omp barrier
 }
 
-// Every other contact comes from Box2D's contact list: the pairs whose fat
-// bounding boxes overlap at the current positions (found at the end of the
-// previous step), a superset of the touching ones. The law decides from the
-// exact positions whether they touch.
-void Box2dEngine::add_contact_loads() {
-    Discs& d = world_.discs;
-    const auto n = static_cast<std::uint64_t>(d.size());
-    std::size_t touching = 0, tool_contacts = 0, listed = 0;
+// Disc k's body load, then its pairs in ascending order of the other disc.
+void Box2dEngine::sum_pair_loads(std::size_t k) {
+    const Discs& d = world_.discs;
+    LoadSum& s = loads_.sum(k);
+    s = LoadSum{};
+    add_body_load(s, d.m_kg[k], d.inertia_kgm2[k], d.velocity(k), d.w_rad_per_s[k], scenario_.run.gravity_m_per_s2,
+                  scenario_.run.global_damping_per_s);
+    const double r = d.r_m[k];
+    const auto add = [&](std::size_t p, bool second) {
+        const PairOutcome& o = outcomes_[p];
+        if (o.acts)
+            bonds::add_pair_side(s, o.nx, o.ny, o.fn_N, o.fs_N, o.cn_Ns_per_m, o.cs_Ns_per_m, r, second,
+                                 implicit_damping_);
+    };
+    const std::int32_t* as_second = pairs_.pairs_as_second();
+    for (std::size_t e = pairs_.as_second_begin(k); e < pairs_.as_second_end(k); ++e)
+        add(static_cast<std::size_t>(as_second[e]), true);
+    for (std::size_t p = pairs_.as_first_begin(k); p < pairs_.as_first_end(k); ++p) add(p, false);
+}
+
+void Box2dEngine::record_failures() {
+    for (std::size_t p = 0; p < outcomes_.size(); ++p)
+        if (outcomes_[p].failed != bonds::FailureMode::none)
+            world_.bonds.record_failure(pairs_.bond()[p], outcomes_[p].failed, world_.time_s);
+}
+
+// Walls and tools come from Box2D's contacts: the disc-wall and disc-tool
+// pairs whose fat bounding boxes overlap, a superset of the touching ones;
+// the law decides from the exact positions whether they touch. They are taken
+// in the order of disc, then surface (walls before tools), not in Box2D's
+// list order, which follows the broad phase's history: so the sums do not
+// depend on when fat AABBs were refreshed, and a change of Box2D's length
+// unit by a power of two gives the same bits.
+void Box2dEngine::add_rigid_contacts() {
+    rigid_contacts_.clear();
+    std::size_t listed = 0;
     for (b2Contact* c = b2world_->GetContactList(); c; c = c->GetNext()) {
         ++listed;
         b2Fixture* fa = c->GetFixtureA();
         b2Fixture* fb = c->GetFixtureB();
         if (part_of(fa) != Part::disc) std::swap(fa, fb);
-        if (part_of(fa) != Part::disc) continue;
-        const std::size_t k = index_of(fa);
-        switch (part_of(fb)) {
-            case Part::disc: {
-                auto i = static_cast<std::int32_t>(k), j = static_cast<std::int32_t>(index_of(fb));
-                if (i > j) std::swap(i, j);
-                const std::int32_t bond = bond_between(i, j);
-                if (bond >= 0 && bond_evaluated_step_[bond] == world_.step) {
-                    if (d.r_m[i] + d.r_m[j] > length(d.position(j) - d.position(i))) ++touching;
-                    continue;  // done in the bond pass (also if it broke there this step)
-                }
-                History& h = bond >= 0 ? bond_history_[bond] : contact_history_[i * n + j];
-                if (loads_.add_disc_pair(laws_.soil, d, world_.bonds, i, j, bond, history(h), world_.time_s, dt_s_))
-                    ++touching;
-                else if (bond < 0)
-                    contact_history_.erase(i * n + j);
-                break;
-            }
-            case Part::wall: {
-                const std::size_t w = index_of(fb);
-                const SurfaceContact s = wall_surfaces(scenario_.bin, d.position(k))[w];
-                double& es = history(wall_history_[w][k]);
-                if (s.gap_m < d.r_m[k])
-                    loads_.add_rigid(laws_.wall, d, k, s, Vec2{}, es, dt_s_);
-                else
-                    es = 0.0;
-                break;
-            }
-            case Part::tool: {
-                const std::size_t t = index_of(fb);
-                if (tool_seen_step_[t][k] == world_.step) break;  // one contact per disc and tool
-                tool_seen_step_[t][k] = world_.step;
-                Tool& tool = world_.tools[t];
-                double& es = history(tool_history_[t][k]);
-                const std::optional<SurfaceContact> s = tool_surface(tool, d.position(k), d.r_m[k]);
-                if (s) {
-                    loads_.add_tool_contact(laws_.tools[t], d, k, tool, *s, es, dt_s_);
-                    ++tool_contacts;
-                } else {
-                    es = 0.0;
-                }
-                break;
-            }
+        if (part_of(fa) != Part::disc || part_of(fb) == Part::disc) continue;
+        const auto surface = part_of(fb) == Part::wall ? index_of(fb) : kWallCount + index_of(fb);
+        rigid_contacts_.push_back({static_cast<std::uint32_t>(index_of(fa)), static_cast<std::uint32_t>(surface)});
+    }
+    contacts_listed_ = listed;
+    std::sort(rigid_contacts_.begin(), rigid_contacts_.end());
+    // A disc touching several pieces of one tool has one contact (with the piece it overlaps most).
+    rigid_contacts_.erase(std::unique(rigid_contacts_.begin(), rigid_contacts_.end()), rigid_contacts_.end());
+
+    Discs& d = world_.discs;
+    std::size_t tool_contacts = 0;
+    for (const RigidContact& c : rigid_contacts_) {
+        const std::size_t k = c.disc;
+        if (c.surface < kWallCount) {
+            const std::size_t w = c.surface;
+            const SurfaceContact s = wall_surfaces(scenario_.bin, d.position(k))[w];
+            double& es = history(wall_history_[w][k]);
+            if (s.gap_m < d.r_m[k])
+                loads_.add_rigid(laws_.wall, d, k, s, Vec2{}, es, dt_s_);
+            else
+                es = 0.0;
+            continue;
+        }
+        const std::size_t t = c.surface - kWallCount;
+        Tool& tool = world_.tools[t];
+        double& es = history(tool_history_[t][k]);
+        const std::optional<SurfaceContact> s = tool_surface(tool, d.position(k), d.r_m[k]);
+        if (s) {
+            loads_.add_tool_contact(laws_.tools[t], d, k, tool, *s, es, dt_s_);
+            ++tool_contacts;
+        } else {
+            es = 0.0;
         }
     }
-    world_.touching_pairs = touching;
     world_.tool_contacts = tool_contacts;
-    contacts_listed_ = listed;
 }
 
 // Box2D integrates v += dt F / m: the force that gives the shared implicit
 // increment is m du / dt (and I dw / dt for the torque).
-void Box2dEngine::apply_loads() {
-    const Discs& d = world_.discs;
-    for (std::size_t k = 0; k < d.size(); ++k) {
-        if (d.prescribed[k]) continue;  // no force: its velocity stays as prescribed
-        const bonds::VelocityIncrement du = loads_.increment(d, k, dt_s_);
-        const Vec2 force{d.m_kg[k] * du.dvx_m_per_s / dt_s_, d.m_kg[k] * du.dvy_m_per_s / dt_s_};
-        disc_bodies_[k]->ApplyForceToCenter(scale_.force(force), false);
-        disc_bodies_[k]->ApplyTorque(scale_.torque(d.inertia_kgm2[k] * du.dw_rad_per_s / dt_s_), false);
+void Box2dEngine::apply_loads(std::size_t k) {
+    Discs& d = world_.discs;
+    if (keeps_disc_loads_) {
+        const LoadSum& s = loads_.sum(k);
+        d.fx_N[k] = s.fx_N, d.fy_N[k] = s.fy_N, d.torque_Nm[k] = s.torque_Nm;
     }
-    // Tools land exactly on their path at the end of the step.
+    if (d.prescribed[k]) return;  // no force: its velocity stays as prescribed
+    const bonds::VelocityIncrement du = loads_.increment(d, k, dt_s_);
+    const Vec2 force{d.m_kg[k] * du.dvx_m_per_s / dt_s_, d.m_kg[k] * du.dvy_m_per_s / dt_s_};
+    disc_bodies_[k]->ApplyForceToCenter(scale_.force(force), false);
+    disc_bodies_[k]->ApplyTorque(scale_.torque(d.inertia_kgm2[k] * du.dw_rad_per_s / dt_s_), false);
+}
+
+// Tools land exactly on their path at the end of the step.
+void Box2dEngine::steer_tools() {
     for (std::size_t t = 0; t < world_.tools.size(); ++t) {
-        const Tool& tool = world_.tools[t];
-        const Vec2 target = motion_offset_m(tool.settings.motion, world_.time_s + dt_s_);
+        const Vec2 target = motion_offset_m(world_.tools[t].settings.motion, world_.time_s + dt_s_);
         const Vec2 now = scale_.offset_m(tool_bodies_[t]->GetPosition());
         tool_bodies_[t]->SetLinearVelocity(scale_.offset((1.0 / dt_s_) * (target - now)));
     }
 }
 
-void Box2dEngine::sync_discs() {
+void Box2dEngine::sync_disc(std::size_t k) {
     Discs& d = world_.discs;
-    for (std::size_t k = 0; k < d.size(); ++k) {
-        const b2Body* body = disc_bodies_[k];
-        const Vec2 p = scale_.position_m(body->GetPosition());
-        const Vec2 v = scale_.offset_m(body->GetLinearVelocity());
-        d.x_m[k] = p.x;
-        d.y_m[k] = p.y;
-        d.vx_m_per_s[k] = v.x;
-        d.vy_m_per_s[k] = v.y;
-        d.angle_rad[k] = body->GetAngle();
-        d.w_rad_per_s[k] = body->GetAngularVelocity();
-    }
+    const b2Body* body = disc_bodies_[k];
+    const Vec2 p = scale_.position_m(body->GetPosition());
+    const Vec2 v = scale_.offset_m(body->GetLinearVelocity());
+    d.x_m[k] = p.x;
+    d.y_m[k] = p.y;
+    d.vx_m_per_s[k] = v.x;
+    d.vy_m_per_s[k] = v.y;
+    d.angle_rad[k] = body->GetAngle();
+    d.w_rad_per_s[k] = body->GetAngularVelocity();
+}
+
+// After Box2D's step: a pair stays listed while its bond is intact or its fat
+// AABBs overlap; the pairs the broad phase reported in the step join.
+void Box2dEngine::refresh_pairs() {
+    const std::int32_t *first = pairs_.first(), *second = pairs_.second(), *bond = pairs_.bond();
+    const auto m = static_cast<std::ptrdiff_t>(pairs_.size());
+    keep_pair_.resize(pairs_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t p = 0; p < m; ++p)
+        keep_pair_[static_cast<std::size_t>(p)] =
+            (bond[p] >= 0 && world_.bonds.intact(bond[p])) || broadphase_.overlap(first[p], second[p]);
+    pairs_.update(keep_pair_, broadphase_.reported(),
+                  [this](std::int32_t i, std::int32_t j) { return bond_between(i, j); });
+    broadphase_.reported().clear();
 }
 
 void Box2dEngine::set_controls(const StepControls& controls) {
@@ -287,27 +382,21 @@ void Box2dEngine::set_controls(const StepControls& controls) {
         throw std::logic_error("the box2d engine steps runs only: beds are prepared on the reference or plain engine");
 }
 
-// A history is live if it was advanced on the last step taken.
 std::vector<PairSpring> Box2dEngine::pair_springs() const {
-    const auto live = [&](const History& h) { return h.step >= world_.step - 1 && h.es_N != 0.0; };
     std::vector<PairSpring> springs;
-    for (std::size_t b = 0; b < bond_history_.size(); ++b) {
-        const auto bond = static_cast<std::int32_t>(b);
-        if (live(bond_history_[b]))
-            springs.push_back({world_.bonds.first(bond), world_.bonds.second(bond), bond_history_[b].es_N});
-    }
-    const auto n = static_cast<std::uint64_t>(world_.discs.size());
-    for (const auto& [key, h] : contact_history_)
-        if (live(h))
-            springs.push_back({static_cast<std::int32_t>(key / n), static_cast<std::int32_t>(key % n), h.es_N});
+    for (std::size_t p = 0; p < pairs_.size(); ++p)
+        if (const double es = pairs_.springs_N()[p]; es != 0.0)
+            springs.push_back({pairs_.first()[p], pairs_.second()[p], es});
     return springs;
 }
 
+// A bond no longer listed has separated: its spring is zero.
 World Box2dEngine::take_world() {
-    for (std::size_t b = 0; b < bond_history_.size(); ++b) {
-        const History& h = bond_history_[b];
-        world_.bonds.set_shear_spring_N(static_cast<std::int32_t>(b), h.step >= world_.step - 1 ? h.es_N : 0.0);
-    }
+    for (std::size_t b = 0; b < world_.bonds.size(); ++b)
+        world_.bonds.set_shear_spring_N(static_cast<std::int32_t>(b), 0.0);
+    for (std::size_t p = 0; p < pairs_.size(); ++p)
+        if (const std::int32_t bond = pairs_.bond()[p]; bond >= 0)
+            world_.bonds.set_shear_spring_N(bond, pairs_.springs_N()[p]);
     return std::move(world_);
 }
 
@@ -315,10 +404,10 @@ nlohmann::json Box2dEngine::details() const {
     return {{"units_per_m", scale_.length_per_m},
             {"origin_y_m", scale_.origin_y_m},
             {"box2d_contacts_last_step", contacts_listed_},
+            {"disc_pairs_listed", pairs_.size()},
             {"box2d_step_time_s", box2d_time_s_},
             {"bond_layer_time_s", bond_layer_time_s_},
-            {"damping_scheme",
-             scenario_.contact.damping == DampingScheme::implicit_per_disc ? "implicit_per_disc" : "explicit_paper"}};
+            {"damping_scheme", implicit_damping_ ? "implicit_per_disc" : "explicit_paper"}};
 }
 
 }  // namespace soilbin::box2d

@@ -134,6 +134,10 @@ public:
     void add_tool_contact(const bonds::LawParams& law, const Discs& discs, std::size_t k, Tool& tool,
                           const SurfaceContact& surface, double& es_N, double dt_s);
 
+    // Disc k's running sum, for an engine that sums its pairs itself.
+    LoadSum& sum(std::size_t k) { return sums_[k]; }
+    const LoadSum& sum(std::size_t k) const { return sums_[k]; }
+
     // Copies the step's net force and torque into Discs, for observers.
     void publish(Discs& discs) const;
     bonds::VelocityIncrement increment(const Discs& discs, std::size_t k, double dt_s) const;
