@@ -95,8 +95,11 @@ add_library(soilbin_core STATIC
   src/observers/progress.cpp
   src/compare/metrics.cpp
   src/compare/compare_engines.cpp
+  src/compare/compare_ensembles.cpp
+  src/compare/ensemble_rule.cpp
   src/observers/snapshots.cpp
   src/observers/frames_file.cpp
+  src/observers/frames_reader.cpp
   src/observers/vtk_files.cpp
   src/pictures/results_files.cpp
   src/pictures/surface_profile.cpp
@@ -146,7 +149,8 @@ add_library(soilbin_core STATIC
 # libfccp's header trips a GCC 12 warning about its own strncpy.
 set_source_files_properties(src/packing/file_packing.cpp src/pictures/results_files.cpp
                             tests/simulation/paper_scenarios_test.cpp tests/teaching/bond_demos_test.cpp
-                            tests/teaching/beam_demo_test.cpp tests/teaching/soil_demos_test.cpp
+                            tests/teaching/beam_demo_test.cpp tests/teaching/box2d_demos_test.cpp
+                            tests/teaching/soil_demos_test.cpp
                             tests/teaching/tutorial_pages_test.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-stringop-truncation)
 # The kernels: sqrt need not set errno (it never sees a negative), so that
@@ -240,6 +244,9 @@ if(benchmark_FOUND)
   target_link_libraries(soilbin_bench PRIVATE soilbin_core benchmark::benchmark)
   target_compile_definitions(soilbin_bench PRIVATE SOILBIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+# A developer's check: soilbin compare --seeds with a torque fault in the hybrid (docs/box2d-engine.md).
+add_executable(soilbin_compare_fault EXCLUDE_FROM_ALL tests/tools/compare_with_fault.cpp)
+target_link_libraries(soilbin_compare_fault PRIVATE soilbin_core)
 # A kernel change's speed and bits side by side (docs/performance.md); built by `make bench`.
 add_executable(soilbin_step_hash EXCLUDE_FROM_ALL tests/benchmarks/step_hash.cpp)
 target_link_libraries(soilbin_step_hash PRIVATE soilbin_core)
@@ -283,6 +290,8 @@ if(SOILBIN_TESTS)
     tests/cli/cli_test.cpp
     tests/cli/metrics_command_test.cpp
     tests/compare/compare_engines_test.cpp
+    tests/compare/compare_ensembles_test.cpp
+    tests/compare/ensemble_rule_test.cpp
     tests/pictures/pixel_map_test.cpp
     tests/pictures/plot_test.cpp
     tests/pictures/surface_profile_test.cpp
@@ -302,6 +311,7 @@ if(SOILBIN_TESTS)
     tests/metrics/fabric_test.cpp
     tests/teaching/bond_demos_test.cpp
     tests/teaching/beam_demo_test.cpp
+    tests/teaching/box2d_demos_test.cpp
     tests/teaching/soil_demos_test.cpp
     tests/teaching/tutorial_pages_test.cpp
     tests/observers/frames_file_test.cpp

@@ -12,6 +12,7 @@
 
 #include "calibrate/run_calibration.hpp"
 #include "compare/compare_engines.hpp"
+#include "compare/compare_ensembles.hpp"
 #include "engines/engine.hpp"
 #include "metrics/metrics_table.hpp"
 #include "metrics/recompute_metrics.hpp"
@@ -48,6 +49,7 @@ struct Arguments {
     // sweep
     std::vector<std::string> vary;
     int seeds = 1;
+    int box2d_seeds = 1;  // compare --seeds: the hybrid's own members
     int jobs = 1;
     bool yes = false, list = false, collect = false;
     std::optional<std::size_t> point;
@@ -169,7 +171,7 @@ int command_view(const Arguments& a) {
     return 0;
 }
 
-int command_compare(const Arguments& a) {
+int command_compare(const Arguments& a, bool ensemble_wanted) {
     const Scenario reference = load_scenario(a.scenario, a.overrides);
     std::vector<std::string> box2d_overrides = a.overrides;
     box2d_overrides.insert(box2d_overrides.end(), a.box2d_overrides.begin(), a.box2d_overrides.end());
@@ -182,6 +184,21 @@ int command_compare(const Arguments& a) {
     options.reference_scenario_toml = resolved_scenario_text(a.scenario, a.overrides);
     options.box2d_scenario_toml = resolved_scenario_text(a.scenario, box2d_overrides);
     options.pictures = !a.no_pictures;
+    if (ensemble_wanted) {
+        EnsembleOptions ensemble;
+        ensemble.reference_members = a.seeds;
+        ensemble.box2d_members = a.box2d_seeds;
+        const CompareResult result = compare_ensembles(reference, box2d, options, ensemble);
+        for (const auto& m : result.report["statistics"])
+            std::printf("%-44s reference %-12.6g +/- %-10.3g box2d %-12.6g tolerance %-10.3g %s\n",
+                        m["name"].get<std::string>().c_str(), m["reference"]["mean"].get<double>(),
+                        m["reference"]["sd"].get<double>(), m["box2d"]["mean"].get<double>(),
+                        m["tolerance"].get<double>(), m["verdict"].get<std::string>().c_str());
+        std::printf("%s: %s (reference members %d, horizon %s s); report in %s\n", reference.name.c_str(),
+                    result.pass ? "PASS" : "FAIL", a.seeds, result.report["horizon_s"].dump().c_str(),
+                    (options.out_dir / "compare.md").string().c_str());
+        return result.pass ? 0 : 1;
+    }
     const CompareResult result = compare_engines(reference, box2d, options);
     for (const auto& m : result.report["metrics"])
         std::printf("%-40s reference %-12.6g box2d %-12.6g tolerance %-10.3g %s\n",
@@ -397,6 +414,14 @@ int soilbin_main(int argc, char** argv) {
     add_run_options(compare, a, "results/<scenario name>-compare");
     compare->add_option("--set-box2d", a.box2d_overrides, "override a key for the box2d run only");
     compare->add_flag("--no-pictures", a.no_pictures, "skip the two runs' pictures");
+    CLI::Option* compare_seeds = compare->add_option(
+        "--seeds", a.seeds,
+        "judge by the reference's own spread: N >= 2 reference runs from perturbed starts of the bed "
+        "(docs/box2d-engine.md)");
+    compare_seeds->check(kPositiveInteger);
+    compare->add_option("--box2d-seeds", a.box2d_seeds, "with --seeds: M hybrid runs from perturbed starts (default 1)")
+        ->check(kPositiveInteger)
+        ->needs(compare_seeds);
     run->add_flag("--no-pictures", a.no_pictures, "skip the pictures and plots at the end");
     CLI::App* render = app.add_subcommand("render", "redraw the pictures and plots of a results folder");
     render->add_option("results", a.results_dir, "results folder of a run")->required();
@@ -455,7 +480,7 @@ int soilbin_main(int argc, char** argv) {
     try {
         check_out_dir(a.out_dir);
         if (run->parsed()) return command_run(a);
-        if (compare->parsed()) return command_compare(a);
+        if (compare->parsed()) return command_compare(a, compare_seeds->count() > 0);
         if (render->parsed()) return command_render(a);
         if (montage->parsed()) return command_montage(a);
         if (metrics->parsed()) return command_metrics(a);

@@ -20,6 +20,8 @@ Metric relative(std::string name, std::string unit, double ref, double b2d, doub
                   "|box2d - reference| <= " + std::to_string(rel) + " x |reference|");
 }
 
+}  // namespace
+
 double rms_relative_difference(const std::vector<double>& ref, const std::vector<double>& other) {
     const std::size_t n = std::min(ref.size(), other.size());
     double diff_sq = 0.0, ref_sq = 0.0;
@@ -38,8 +40,6 @@ double rms_distance_m(const Discs& a, const Discs& b) {
     }
     return a.size() ? std::sqrt(sum / static_cast<double>(a.size())) : 0.0;
 }
-
-}  // namespace
 
 double broken_map_overlap(const Discs& initial, const bonds::BondTable& a, const bonds::BondTable& b, double cell_m) {
     struct Cell {

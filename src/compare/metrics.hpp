@@ -29,6 +29,11 @@ std::vector<Metric> compare_runs(const Scenario& scenario, const EngineRun& refe
 // their midpoint at bonding time.
 double broken_map_overlap(const Discs& initial, const bonds::BondTable& a, const bonds::BondTable& b, double cell_m);
 
+// RMS(other - ref) / RMS(ref) over the common length of two histories.
+double rms_relative_difference(const std::vector<double>& ref, const std::vector<double>& other);
+// RMS over discs of the distance between their places in a and in b.
+double rms_distance_m(const Discs& a, const Discs& b);
+
 nlohmann::json metric_json(const Metric& m);
 
 }  // namespace soilbin

@@ -35,7 +35,10 @@ Specimen specimen_of(const Scenario& s, PreparedPacking prepared, std::string_vi
         return held;
     }
     const Scenario frame = loading_frame(s, extent_of(prepared.world.discs), {});
-    std::unique_ptr<Engine> engine = make_engine(engine_name, frame, std::move(prepared.world));
+    // Coming to rest is part of preparing the specimen, and beds are prepared
+    // on the DEM engines: the hybrid takes over for the test itself.
+    const std::string_view releasing = engine_name == "box2d" ? "reference" : engine_name;
+    std::unique_ptr<Engine> engine = make_engine(releasing, frame, std::move(prepared.world));
     StepControls freed = StepControls::of_run(frame);
     freed.global_damping_per_s = s.packing.settle_damping_per_s;
     engine->set_controls(freed);

@@ -11,6 +11,7 @@
 
 #include "observers/atomic_file.hpp"
 #include "observers/frames_file.hpp"
+#include "observers/frames_reader.hpp"
 
 namespace soilbin {
 
@@ -215,27 +216,13 @@ void VtkRecorder::finish() const {
 }
 
 std::size_t frames_to_vtk(const fs::path& dir) {
-    std::ifstream header_in(dir / "frames.json");
-    std::ifstream bytes_in(dir / "frames.bin", std::ios::binary);
-    if (!header_in || !bytes_in)
-        throw std::invalid_argument(dir.string() +
-                                    ": no frames.json and frames.bin (run it with run.frames_every_s > 0, "
-                                    "or set run.vtk_every_s to write VTK as it runs)");
-    const nlohmann::json h = nlohmann::json::parse(header_in);
-    const std::string bytes((std::istreambuf_iterator<char>(bytes_in)), std::istreambuf_iterator<char>());
-    const std::size_t frames = h["frame_count"], discs = h["disc_count"], bonds = h["bond_count"];
-    const std::size_t frame_bytes = h["binary"]["frame_bytes"];
-    if (bytes.size() < frames * frame_bytes)
-        throw std::invalid_argument(dir.string() + ": frames.bin is shorter than frames.json says");
-    const std::size_t tool_at = h["binary"]["tool_offsets_m"]["offset"],
-                      position_at = h["binary"]["positions"]["offset"], bond_at = h["binary"]["bond_states"]["offset"];
-    const double quantum_m = h["binary"]["positions"]["quantum_m"];
-    const std::vector<double> times_s = h["times_s"].get<std::vector<double>>();
+    const FramesReader frames(dir);
+    const nlohmann::json& h = frames.header();
     const std::vector<double> radii = h["disc_radii_m"].get<std::vector<double>>();
     const std::vector<std::int32_t> ends = h["bond_ends"].get<std::vector<std::int32_t>>();
     World w;
-    for (std::size_t k = 0; k < discs; ++k) w.discs.add({0.0, 0.0}, radii[k], 0.0, 0);
-    for (std::size_t b = 0; b < bonds; ++b) w.bonds.install(ends[2 * b], ends[2 * b + 1]);
+    for (std::size_t k = 0; k < frames.discs(); ++k) w.discs.add({0.0, 0.0}, radii[k], 0.0, 0);
+    for (std::size_t b = 0; b < frames.bonds(); ++b) w.bonds.install(ends[2 * b], ends[2 * b + 1]);
     for (const auto& tool : h["tools"]) {
         Tool t;
         t.settings.name = tool["name"];
@@ -246,26 +233,20 @@ std::size_t frames_to_vtk(const fs::path& dir) {
         }
         w.tools.push_back(t);
     }
-    const auto read = [&](std::size_t at, auto value) {
-        std::memcpy(&value, bytes.data() + at, sizeof value);
-        return value;
-    };
+    const std::vector<double>& times_s = frames.times_s();
     std::vector<double> x0, y0;
-    for (std::size_t f = 0; f < frames; ++f) {
-        const std::size_t base = f * frame_bytes;
+    for (std::size_t f = 0; f < frames.frames(); ++f) {
         const double dt_s = f > 0 ? times_s[f] - times_s[f - 1] : 0.0;
-        for (std::size_t t = 0; t < w.tools.size(); ++t)
-            w.tools[t].offset_m = {read(base + tool_at + 8 * t, 0.0f), read(base + tool_at + 8 * t + 4, 0.0f)};
-        for (std::size_t k = 0; k < discs; ++k) {
-            const double x = quantum_m * read(base + position_at + 4 * k, std::int16_t{0});
-            const double y = quantum_m * read(base + position_at + 4 * k + 2, std::int16_t{0});
-            w.discs.vx_m_per_s[k] = dt_s > 0.0 ? (x - w.discs.x_m[k]) / dt_s : 0.0;
-            w.discs.vy_m_per_s[k] = dt_s > 0.0 ? (y - w.discs.y_m[k]) / dt_s : 0.0;
-            w.discs.x_m[k] = x;
-            w.discs.y_m[k] = y;
+        for (std::size_t t = 0; t < w.tools.size(); ++t) w.tools[t].offset_m = frames.tool_offset_m(f, t);
+        for (std::size_t k = 0; k < frames.discs(); ++k) {
+            const Vec2 p = frames.position_m(f, k);
+            w.discs.vx_m_per_s[k] = dt_s > 0.0 ? (p.x - w.discs.x_m[k]) / dt_s : 0.0;
+            w.discs.vy_m_per_s[k] = dt_s > 0.0 ? (p.y - w.discs.y_m[k]) / dt_s : 0.0;
+            w.discs.x_m[k] = p.x;
+            w.discs.y_m[k] = p.y;
         }
-        for (std::size_t b = 0; b < bonds; ++b) {
-            const auto mode = static_cast<bonds::FailureMode>(read(base + bond_at + b, std::uint8_t{0}));
+        for (std::size_t b = 0; b < frames.bonds(); ++b) {
+            const bonds::FailureMode mode = frames.bond_mode(f, b);
             if (mode != bonds::FailureMode::none && w.bonds.intact(static_cast<std::int32_t>(b)))
                 w.bonds.record_failure(static_cast<std::int32_t>(b), mode, times_s[f]);
         }
@@ -273,8 +254,8 @@ std::size_t frames_to_vtk(const fs::path& dir) {
         if (f == 0) x0 = w.discs.x_m, y0 = w.discs.y_m;
         write_vtk_frame(dir / "vtk", f, w, x0, y0);
     }
-    write_vtk_collections(dir, std::vector<double>(times_s.begin(), times_s.begin() + frames));
-    return frames;
+    write_vtk_collections(dir, times_s);
+    return frames.frames();
 }
 
 }  // namespace soilbin

@@ -3,8 +3,9 @@
 // with its median (over the repetitions) particle-steps per second and ns per
 // particle-step, the scaling series' cost per step relative to its first bin
 // (from the medians, and from each bin's fastest repetition where the
-// benchmark reports a "min" statistic), and the targets: the reference
-// engine's speed on the paper bed, and the scaling series' cost per disc.
+// benchmark reports a "min" statistic), and the speed targets: the reference
+// kernel's and the Box2D hybrid's on the paper bed, and the scaling series'
+// cost per disc.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -57,7 +58,8 @@ public:
                         cost.c_str(), fastest_cost.c_str());
         }
         for (const auto& [name, target] :
-             {std::pair{"BM_reference_paper/threads:1", 25e6}, std::pair{"BM_reference_paper/threads:2", 50e6}})
+             {std::pair{"BM_reference_paper/threads:1", 25e6}, std::pair{"BM_reference_paper/threads:2", 50e6},
+              std::pair{"BM_box2d_paper/threads:2", 2.4e6}})
             for (const Row& row : rows_)
                 if (row.name == name)
                     std::printf("target %s: %.0f M particle-steps/s, measured %.2f M: %s\n", name, target * 1e-6,

@@ -33,8 +33,10 @@ inline std::unique_ptr<Engine> prepared_engine(const Scenario& s) {
 
 // A whole run into a folder named by `tag`, unique per test (ctest -j runs
 // tests side by side). Returns the folder.
-inline std::filesystem::path run_demo(const Scenario& s, const std::string& tag) {
+inline std::filesystem::path run_demo(const Scenario& s, const std::string& tag,
+                                      const std::string& engine = "reference") {
     RunOptions options;
+    options.engine = engine;
     options.out_dir = std::filesystem::temp_directory_path() / ("soilbin-teaching-" + tag);
     options.show_progress = false;
     std::filesystem::remove_all(options.out_dir);
