@@ -1,6 +1,5 @@
 #include "compare/compare_engines.hpp"
 
-#include <chrono>
 #include <cstdio>
 
 #include <omp.h>
@@ -45,27 +44,26 @@ std::string markdown_report(const Scenario& s, const std::vector<Metric>& metric
 
 }  // namespace
 
+std::unique_ptr<Engine> box2d_engine_for(const Scenario& b2d_s, World bed, const EngineFactory& box2d_factory) {
+    bed.tools = tools_at_start(b2d_s);
+    return box2d_factory ? box2d_factory(b2d_s, std::move(bed)) : make_engine("box2d", b2d_s, std::move(bed));
+}
+
 CompareResult compare_engines(const Scenario& ref_s, const Scenario& b2d_s, const CompareOptions& options,
                               const EngineFactory& box2d_factory) {
     omp_set_num_threads(options.threads);
     Progress progress(options.show_progress);
-    const auto settle_start = std::chrono::steady_clock::now();
-    PreparedPacking prepared = prepare_packing(ref_s, progress);
-    const double settle_wall_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - settle_start).count();
+    RunOptions run_options;
+    double settle_wall_time_s = 0.0;
+    PreparedPacking prepared = prepared_bed(ref_s, run_options, progress, settle_wall_time_s);
     const Discs initial = prepared.world.discs;
 
-    RunOptions run_options;
     run_options.threads = options.threads;
     run_options.show_progress = options.show_progress;
     run_options.out_dir = options.out_dir / "box2d";
     run_options.resolved_scenario_toml = options.box2d_scenario_toml;
-    World for_box2d = prepared.world;
-    for_box2d.tools = tools_at_start(b2d_s);  // its own tool motions (the shapes made the packing)
-    std::unique_ptr<Engine> box2d_engine =
-        box2d_factory ? box2d_factory(b2d_s, std::move(for_box2d)) : make_engine("box2d", b2d_s, std::move(for_box2d));
-    const EngineRun b2d =
-        run_prepared(b2d_s, std::move(box2d_engine), prepared.report, settle_wall_time_s, run_options, progress);
+    const EngineRun b2d = run_prepared(b2d_s, box2d_engine_for(b2d_s, prepared.world, box2d_factory), prepared.report,
+                                       settle_wall_time_s, run_options, progress);
     run_options.out_dir = options.out_dir / "reference";
     run_options.resolved_scenario_toml = options.reference_scenario_toml;
     const EngineRun ref = run_prepared(ref_s, make_engine("reference", ref_s, std::move(prepared.world)),

@@ -29,6 +29,10 @@ struct CompareResult {
     bool pass = false;      // every metric within its tolerance
 };
 
+// The hybrid on the prepared bed, with its own scenario's tool motions (the
+// shapes made the packing), from `box2d_factory` or else make_engine.
+std::unique_ptr<Engine> box2d_engine_for(const Scenario& box2d_scenario, World bed, const EngineFactory& box2d_factory);
+
 // The bed is prepared from `reference_scenario`; the box2d run uses
 // `box2d_scenario` (normally the same; a test may break a copy of it) and
 // `box2d_factory` (normally make_engine("box2d", ...)).

@@ -2,7 +2,6 @@
 
 #include <omp.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -158,12 +157,10 @@ CompareResult compare_ensembles(const Scenario& ref_given, const Scenario& b2d_g
 
     omp_set_num_threads(options.threads);
     Progress progress(options.show_progress);
-    const auto settle_start = std::chrono::steady_clock::now();
-    const PreparedPacking prepared = prepare_packing(ref_s, progress);
-    const double settle_wall_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - settle_start).count();
-
     RunOptions run_options;
+    double settle_wall_time_s = 0.0;
+    const PreparedPacking prepared = prepared_bed(ref_s, run_options, progress, settle_wall_time_s);
+
     run_options.threads = options.threads;
     run_options.show_progress = options.show_progress;
     std::vector<EngineRun> ref, b2d;
@@ -185,11 +182,8 @@ CompareResult compare_ensembles(const Scenario& ref_given, const Scenario& b2d_g
         run_options.resolved_scenario_toml = options.box2d_scenario_toml;
         // One member runs the bed as it is (Box2D rounds it to float); more are perturbed as the reference's are.
         World start = m == 1 ? prepared.world : perturbed_start(prepared.world, 1000 + member, kStartPerturbation_m);
-        start.tools = tools_at_start(b2d_s);  // its own tool motions (the shapes made the packing)
-        std::unique_ptr<Engine> engine =
-            box2d_factory ? box2d_factory(b2d_s, std::move(start)) : make_engine("box2d", b2d_s, std::move(start));
-        b2d.push_back(
-            run_prepared(b2d_s, std::move(engine), prepared.report, settle_wall_time_s, run_options, progress));
+        b2d.push_back(run_prepared(b2d_s, box2d_engine_for(b2d_s, std::move(start), box2d_factory), prepared.report,
+                                   settle_wall_time_s, run_options, progress));
     }
 
     Gathered gathered;
