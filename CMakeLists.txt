@@ -97,6 +97,7 @@ add_library(soilbin_core STATIC
   src/compare/compare_engines.cpp
   src/compare/compare_ensembles.cpp
   src/compare/ensemble_rule.cpp
+  src/compare/student_t.cpp
   src/observers/snapshots.cpp
   src/observers/frames_file.cpp
   src/observers/frames_reader.cpp

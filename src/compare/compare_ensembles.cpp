@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -217,12 +218,15 @@ CompareResult compare_ensembles(const Scenario& ref_given, const Scenario& b2d_g
                              }));
     if (parted) stats[stats.size() - 1].verdict = stats[stats.size() - 2].verdict = false;
 
+    const auto judged = static_cast<std::size_t>(
+        std::count_if(stats.begin(), stats.end(), [](const EnsembleStatistic& s) { return s.verdict; }));
+    const double k = spread_multiplier(n, judged);
     CompareResult result;
     result.pass = true;
     nlohmann::json list = nlohmann::json::array();
     std::string rows;
     for (const EnsembleStatistic& s : stats) {
-        const EnsembleVerdict v = judge(s);
+        const EnsembleVerdict v = judge(s, k);
         if (s.verdict) result.pass = result.pass && v.pass;
         const std::string verdict = !s.verdict ? "info" : v.pass ? "pass" : "FAIL";
         const auto spread_json = [](const Spread& sp) {
@@ -251,7 +255,9 @@ CompareResult compare_ensembles(const Scenario& ref_given, const Scenario& b2d_g
                      {"reference_members", n},
                      {"box2d_members", m},
                      {"start_perturbation_m", kStartPerturbation_m},
-                     {"spreads", kSpreads},
+                     {"statistics_judged", judged},
+                     {"false_fail_rate", kFalseFailRate},
+                     {"spreads", k},
                      {"parting_threshold_m", parting_threshold_m},
                      {"horizon_s", parted ? nlohmann::json(horizon_s) : nlohmann::json(nullptr)},
                      {"statistics", list}};
@@ -279,10 +285,12 @@ CompareResult compare_ensembles(const Scenario& ref_given, const Scenario& b2d_g
         "|---|---|---|---|---|---|---|\n" +
         rows;
     std::snprintf(line, sizeof line,
-                  "\nRule: |box2d - reference mean| <= %.0f sd sqrt(1/N + 1/M) + floor (one-sided for the map overlap "
-                  "and the trajectories); pairwise statistics compare the members with each other and the hybrid "
-                  "with each member (docs/box2d-engine.md).\n",
-                  kSpreads);
+                  "\nRule: |box2d - reference mean| <= k sd sqrt(1/N + 1/M) + floor (one-sided for the map overlap "
+                  "and the trajectories), k = %.3g: Student's t on %zu degrees of freedom at 1 - %.2g / (2 x %zu), "
+                  "so that a faithful engine fails one of the %zu judged statistics in %.0f %% of comparisons; "
+                  "pairwise statistics compare the members with each other and the hybrid with each member "
+                  "(docs/box2d-engine.md).\n",
+                  k, n - 1, kFalseFailRate, judged, judged, 100.0 * kFalseFailRate);
     md += line;
     md += "Each run's own results: the `reference-*/` and `box2d*/` folders beside this file.\n";
     if (options.pictures) {

@@ -7,7 +7,10 @@
 //
 //   |mean_box2d - mean_reference| <= k sd_reference sqrt(1/N + 1/M) + floor
 //
-// with k = kSpreads. The floor is for statistics the chaos leaves alone (sd
+// with k from Student's t on N - 1 degrees of freedom (spread_multiplier):
+// the sd comes from N draws and is itself uncertain, so that a faithful
+// engine fails any of the judged statistics in at most 5 % of comparisons
+// (Bonferroni over them), were they normal. The floor is for statistics the chaos leaves alone (sd
 // ~0: the first failure, the first stroke's peak force), where only float
 // rounding separates the engines. A one-sided statistic (a map overlap, where
 // higher is better; a distance between runs, where lower is) fails only on
@@ -17,8 +20,14 @@
 
 namespace soilbin {
 
-// How many of the reference's sd (scaled to N and M) a statistic may lie off.
-constexpr double kSpreads = 4.0;
+// The chance that a faithful engine fails a comparison anywhere.
+constexpr double kFalseFailRate = 0.05;
+
+// How many of the reference's sd (scaled to N and M) a statistic may lie
+// off, with N reference members and `judged` statistics judged: the two-sided
+// t quantile at 1 - kFalseFailRate / (2 judged), N - 1 degrees of freedom
+// (9.5 for 4 members and 20 statistics, 4.6 for 8). members >= 2.
+double spread_multiplier(std::size_t members, std::size_t judged);
 
 struct Spread {
     double mean = 0.0;
@@ -48,6 +57,7 @@ struct EnsembleVerdict {
     double tolerance = 0.0;
     bool pass = false;
 };
-EnsembleVerdict judge(const EnsembleStatistic& s);
+// k: spread_multiplier.
+EnsembleVerdict judge(const EnsembleStatistic& s, double k);
 
 }  // namespace soilbin

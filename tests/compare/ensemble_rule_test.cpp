@@ -5,6 +5,7 @@
 
 #include "compare/compare_ensembles.hpp"
 #include "compare/ensemble_rule.hpp"
+#include "compare/student_t.hpp"
 
 using namespace soilbin;
 
@@ -17,10 +18,12 @@ TEST_CASE("an ensemble's spread is its mean and sample sd", "[compare][ensemble]
 }
 
 TEST_CASE("a statistic passes within k sd sqrt(1/N + 1/M) plus its floor", "[compare][ensemble]") {
-    // Reference 10, 12, 14, 16: mean 13, sd sqrt(20/3); one hybrid run: the band is
+    // Reference 10, 12, 14, 16: mean 13, sd sqrt(20/3); one hybrid run: with k = 4 the band is
     // 4 x 2.582 x sqrt(1/4 + 1) = 11.547, plus the floor 1 + 1 % of 13 = 1.13.
     EnsembleStatistic s{"x", "-", {10.0, 12.0, 14.0, 16.0}, {25.0}, {1.0, 0.01}};
-    const double band = kSpreads * std::sqrt(20.0 / 3.0) * std::sqrt(1.25) + 1.13;
+    const double k = 4.0;
+    const double band = k * std::sqrt(20.0 / 3.0) * std::sqrt(1.25) + 1.13;
+    const auto judge = [&](const EnsembleStatistic& st) { return soilbin::judge(st, k); };
     EnsembleVerdict v = judge(s);
     CHECK(v.tolerance == Approx(band));
     CHECK(v.difference == Approx(12.0));
@@ -32,7 +35,7 @@ TEST_CASE("a statistic passes within k sd sqrt(1/N + 1/M) plus its floor", "[com
     // Two hybrid runs averaging 25: the band narrows to sqrt(1/4 + 1/2).
     s.box2d = {24.0, 26.0};
     v = judge(s);
-    CHECK(v.tolerance == Approx(kSpreads * std::sqrt(20.0 / 3.0) * std::sqrt(0.75) + 1.13));
+    CHECK(v.tolerance == Approx(k * std::sqrt(20.0 / 3.0) * std::sqrt(0.75) + 1.13));
     CHECK_FALSE(v.pass);
     // One-sided: only the wrong side fails.
     s.box2d = {100.0};
@@ -44,8 +47,35 @@ TEST_CASE("a statistic passes within k sd sqrt(1/N + 1/M) plus its floor", "[com
     CHECK(judge(s).pass);
 }
 
+TEST_CASE("Student's t matches its closed forms and its tables", "[compare][ensemble]") {
+    // One degree of freedom is Cauchy: t = tan(pi (p - 1/2)); two: t = (2p - 1) / sqrt(2 p (1 - p)).
+    for (const double p : {0.6, 0.975, 0.999}) {
+        CHECK(student_t_quantile(p, 1.0) == Approx(std::tan(M_PI * (p - 0.5))).epsilon(1e-9));
+        CHECK(student_t_quantile(p, 2.0) == Approx((2 * p - 1) / std::sqrt(2 * p * (1 - p))).epsilon(1e-9));
+        CHECK(student_t_cdf(student_t_quantile(p, 5.0), 5.0) == Approx(p).epsilon(1e-12));
+    }
+    // The tables' values: 3.182 (3 dof, 97.5 %), 3.499 (7, 99.5 %), 10.215 (3, 99.9 %); the normal's 1.960.
+    CHECK(student_t_quantile(0.975, 3.0) == Approx(3.18245).epsilon(1e-5));
+    CHECK(student_t_quantile(0.995, 7.0) == Approx(3.49948).epsilon(1e-5));
+    CHECK(student_t_quantile(0.999, 3.0) == Approx(10.2145).epsilon(1e-5));
+    CHECK(student_t_quantile(0.975, 1e7) == Approx(1.95996).epsilon(1e-5));
+    CHECK(student_t_cdf(-1.0, 4.0) == Approx(1.0 - student_t_cdf(1.0, 4.0)));
+}
+
+TEST_CASE("k is Student's t at a 5 % false fail over the judged statistics", "[compare][ensemble]") {
+    // 4 members, 20 statistics: p = 1 - 0.05 / 40 on 3 dof; 8 members: 7 dof.
+    CHECK(spread_multiplier(4, 20) == Approx(student_t_quantile(1.0 - 0.00125, 3.0)));
+    CHECK(spread_multiplier(4, 20) == Approx(9.465).epsilon(1e-3));
+    CHECK(spread_multiplier(8, 20) == Approx(4.595).epsilon(1e-3));
+    // More members narrow the band; more statistics widen it.
+    CHECK(spread_multiplier(16, 20) < spread_multiplier(8, 20));
+    CHECK(spread_multiplier(8, 26) > spread_multiplier(8, 20));
+    CHECK_THROWS(spread_multiplier(1, 20));
+}
+
 TEST_CASE("a statistic the chaos leaves alone is judged by its floor", "[compare][ensemble]") {
     EnsembleStatistic s{"first_failure_time", "s", {0.0123, 0.0123, 0.0123}, {0.0128}, {0.001, 0.0}};
+    const auto judge = [](const EnsembleStatistic& st) { return soilbin::judge(st, 9.5); };
     CHECK(judge(s).tolerance == Approx(0.001));
     CHECK(judge(s).pass);
     s.box2d = {0.0135};
