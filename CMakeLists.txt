@@ -98,6 +98,7 @@ add_library(soilbin_core STATIC
   src/compare/compare_ensembles.cpp
   src/compare/ensemble_rule.cpp
   src/compare/student_t.cpp
+  src/checkpoint/run_checkpoint.cpp
   src/observers/snapshots.cpp
   src/observers/frames_file.cpp
   src/observers/frames_reader.cpp
@@ -332,6 +333,7 @@ if(SOILBIN_TESTS)
     tests/simulation/energy_guard_test.cpp
     tests/teaching/calibration_demo_test.cpp
     tests/sweep/sweep_command_test.cpp
+    tests/checkpoint/run_checkpoint_test.cpp
   )
   if(MPI_CXX_FOUND)
     target_sources(soilbin_tests PRIVATE tests/sweep/sweep_mpi_test.cpp)

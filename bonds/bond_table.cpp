@@ -21,7 +21,8 @@ void BondTable::record_failure(std::int32_t bond, FailureMode mode, double time_
     mode_[bond] = mode;
     failure_time_s_[bond] = time_s;
     ++broken_[static_cast<int>(mode)];
-    if (first_failure_time_s_ < 0.0) first_failure_time_s_ = time_s;
+    // The earliest, in whatever order the failures are recorded (a checkpoint restores them by bond).
+    if (first_failure_time_s_ < 0.0 || time_s < first_failure_time_s_) first_failure_time_s_ = time_s;
 }
 
 std::size_t BondTable::broken_total() const {

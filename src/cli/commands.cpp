@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "calibrate/run_calibration.hpp"
+#include "checkpoint/run_checkpoint.hpp"
 #include "compare/compare_engines.hpp"
 #include "compare/compare_ensembles.hpp"
 #include "engines/engine.hpp"
@@ -54,6 +55,8 @@ struct Arguments {
     bool yes = false, list = false, collect = false;
     std::optional<std::size_t> point;
     std::string command_line;
+    std::string resume_dir;  // run --resume DIR
+    bool engine_given = false;
 };
 
 // Before any work: a run would otherwise find out only after its physics.
@@ -85,15 +88,41 @@ void print_lab_numbers(const std::string& name, const nlohmann::json& lab) {
         }
 }
 
+// `run --resume DIR`: the scenario and engine the checkpoint was written by,
+// unless the command names them (then they must be the same).
+Scenario resumed_scenario(const Arguments& a, RunOptions& options) {
+    if (!a.out_dir.empty() && std::filesystem::path(a.out_dir) != std::filesystem::path(a.resume_dir))
+        throw std::invalid_argument("--resume " + a.resume_dir + " writes its results there; drop --out " + a.out_dir);
+    options.out_dir = a.resume_dir;
+    const CheckpointHeader header = read_checkpoint_header(options.out_dir / "checkpoint.bin");
+    options.engine = a.engine_given ? a.engine : header.engine;
+    if (!a.scenario.empty()) {
+        options.resolved_scenario_toml = resolved_scenario_text(a.scenario, a.overrides);
+        return load_scenario(a.scenario, a.overrides);
+    }
+    if (!a.overrides.empty())
+        throw std::invalid_argument(
+            "--resume without a scenario runs the checkpoint's as it was: --set needs the "
+            "scenario file too (and the same values)");
+    options.resolved_scenario_toml = header.scenario_toml;
+    // Relative paths in it (a packing file) are the run's own, from where it was started.
+    return load_scenario_from_string(header.scenario_toml, "checkpoint.bin", {});
+}
+
 int command_run(const Arguments& a) {
     check_render_options(a.render);
-    const Scenario s = load_scenario(a.scenario, a.overrides);
     RunOptions options;
-    options.engine = a.engine;
-    options.out_dir = a.out_dir.empty() ? std::filesystem::path("results") / s.name : std::filesystem::path(a.out_dir);
     options.threads = a.threads;
     options.show_progress = !a.quiet;
-    options.resolved_scenario_toml = resolved_scenario_text(a.scenario, a.overrides);
+    options.resume = !a.resume_dir.empty();
+    if (!options.resume && a.scenario.empty()) throw std::invalid_argument("run: a scenario file, or --resume DIR");
+    const Scenario s = options.resume ? resumed_scenario(a, options) : load_scenario(a.scenario, a.overrides);
+    if (!options.resume) {
+        options.engine = a.engine;
+        options.out_dir =
+            a.out_dir.empty() ? std::filesystem::path("results") / s.name : std::filesystem::path(a.out_dir);
+        options.resolved_scenario_toml = resolved_scenario_text(a.scenario, a.overrides);
+    }
     const nlohmann::json summary = run_simulation(s, options);
     if (s.lab.kind != LabKind::none) {
         print_lab_numbers(s.name, summary["lab"]);
@@ -102,7 +131,7 @@ int command_run(const Arguments& a) {
         return 0;
     }
     std::printf("%s: %s engine, %zu elements, %lld steps, %.3f s simulated in %.2f s wall, %.3g particle-steps/s\n",
-                s.name.c_str(), a.engine.c_str(), summary["elements"].get<std::size_t>(),
+                s.name.c_str(), options.engine.c_str(), summary["elements"].get<std::size_t>(),
                 summary["steps"].get<long long>(), summary["simulated_time_s"].get<double>(),
                 summary["wall_time_s"].get<double>(), summary["particle_steps_per_second"].get<double>());
     const auto& broken = summary["bonds_broken"];
@@ -378,8 +407,8 @@ void check_out_dir(const std::string& out_dir) {
 }
 
 // What `run` and `compare` both take.
-void add_run_options(CLI::App* command, Arguments& a, const std::string& default_out) {
-    command->add_option("scenario", a.scenario, "scenario file (TOML)")->required();
+void add_run_options(CLI::App* command, Arguments& a, const std::string& default_out, bool scenario_required = true) {
+    command->add_option("scenario", a.scenario, "scenario file (TOML)")->required(scenario_required);
     command->add_option("--out", a.out_dir, "results folder (default " + default_out + ")");
     command->add_option("--set", a.overrides, "override a key: --set run.duration_s=0.1");
     command->add_option("--threads", a.threads, "worker threads")->check(kPositiveInteger);
@@ -405,10 +434,14 @@ int soilbin_main(int argc, char** argv) {
     app.require_subcommand(1);
     Arguments a;
     CLI::App* run = app.add_subcommand("run", "run a scenario and write its results");
-    add_run_options(run, a, "results/<scenario name>");
-    run->add_option("--engine", a.engine,
-                    "reference (the fast double-precision DEM kernel), plain (the same model written plainly: slower, "
-                    "the same bits on one thread) or box2d (the Box2D hybrid)");
+    add_run_options(run, a, "results/<scenario name>", false);
+    run->add_option("--resume", a.resume_dir,
+                    "go on from DIR/checkpoint.bin (run.checkpoint_every_s) to the results an uninterrupted run "
+                    "writes; the scenario is the checkpoint's unless given");
+    CLI::Option* engine_option = run->add_option(
+        "--engine", a.engine,
+        "reference (the fast double-precision DEM kernel), plain (the same model written plainly: slower, "
+        "the same bits on one thread) or box2d (the Box2D hybrid)");
     CLI::App* compare =
         app.add_subcommand("compare", "run a scenario on both engines and compare (exit 1 if they differ)");
     add_run_options(compare, a, "results/<scenario name>-compare");
@@ -479,6 +512,7 @@ int soilbin_main(int argc, char** argv) {
     }
     try {
         check_out_dir(a.out_dir);
+        a.engine_given = engine_option->count() > 0;
         if (run->parsed()) return command_run(a);
         if (compare->parsed()) return command_compare(a, compare_seeds->count() > 0);
         if (render->parsed()) return command_render(a);

@@ -4,12 +4,15 @@
 // contact and bond law is the same code (bonds/).
 #include <memory>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "engines/common/close_pairs.hpp"
+#include "engines/common/contact_history.hpp"
 #include "scenario/scenario.hpp"
 #include "state/world.hpp"
 
@@ -58,6 +61,16 @@ public:
     virtual void set_controls(const StepControls& controls) = 0;
     virtual std::vector<PairSpring> pair_springs() const = 0;
     virtual World take_world() = 0;
+
+    // What a checkpoint needs of an engine beyond the World
+    // (checkpoint/run_checkpoint.hpp): its contacts' springs, or nothing where
+    // the engine cannot hand them over (Box2D keeps its own state).
+    virtual std::optional<ContactHistory> contact_history() const { return std::nullopt; }
+    // Takes them back, on an engine made from the checkpoint's World, before its first step.
+    virtual void restore_contact_history(const ContactHistory& history) {
+        (void)history;
+        throw std::logic_error(std::string(name()) + " engine: no contact history to restore");
+    }
 };
 
 // The engines this build knows: "reference" (the fast DEM kernel), "plain"

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace soilbin {
@@ -16,6 +17,14 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
         if (!out) throw std::runtime_error("cannot write " + temporary.string());
     }
     std::filesystem::rename(temporary, path);
+}
+
+std::string read_whole_file(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error(path.string() + ": cannot read");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
 }
 
 }  // namespace soilbin

@@ -29,6 +29,11 @@ public:
         return *this;
     }
     const std::string& str() const { return text_; }
+    // Whole rows written before (a checkpoint's), to go on after.
+    void assign_rows(std::string rows) {
+        text_ = std::move(rows);
+        first_ = true;
+    }
 
 private:
     CsvText& raw(const std::string& s) {

@@ -125,4 +125,8 @@ void FramesRecorder::write(const std::filesystem::path& out_dir) const {
     write_file_atomically(out_dir / "frames.json", header.dump() + "\n");
 }
 
+void FramesRecorder::save(ByteWriter& out) const { out.put(times_s_), out.put(bytes_); }
+
+void FramesRecorder::restore(ByteReader& in) { in.get(times_s_), in.get(bytes_); }
+
 }  // namespace soilbin

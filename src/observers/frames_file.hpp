@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint/byte_archive.hpp"
 #include "state/world.hpp"
 
 namespace soilbin {
@@ -35,6 +36,9 @@ public:
     std::size_t taken() const { return times_s_.size(); }
     std::size_t frame_bytes() const { return frame_bytes_; }
     const std::string& bytes() const { return bytes_; }
+    // The frames taken so far, for a checkpoint; restore on a recorder made from the same World.
+    void save(ByteWriter& out) const;
+    void restore(ByteReader& in);
 
 private:
     const Scenario& scenario_;

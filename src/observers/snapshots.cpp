@@ -43,4 +43,22 @@ void SnapshotRecorder::write(const std::filesystem::path& out_dir) const {
     write_file_atomically(folder / "index.json", nlohmann::json{{"snapshots", list}}.dump(2) + "\n");
 }
 
+void SnapshotRecorder::save(ByteWriter& out) const {
+    out.put(static_cast<std::uint64_t>(taken_.size()));
+    for (const Taken& t : taken_) {
+        out.put(t.requested_s), out.put(t.time_s), out.put(t.particles_csv);
+        out.put(static_cast<std::uint64_t>(t.tool_offsets_m.size()));
+        for (const auto& [name, offset] : t.tool_offsets_m) out.put(name), out.put(offset);
+    }
+}
+
+void SnapshotRecorder::restore(ByteReader& in) {
+    taken_.resize(in.get<std::uint64_t>());
+    for (Taken& t : taken_) {
+        in.get(t.requested_s), in.get(t.time_s), in.get(t.particles_csv);
+        t.tool_offsets_m.resize(in.get<std::uint64_t>());
+        for (auto& [name, offset] : t.tool_offsets_m) in.get(name), in.get(offset);
+    }
+}
+
 }  // namespace soilbin

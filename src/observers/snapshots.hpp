@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint/byte_archive.hpp"
 #include "geometry/vec2.hpp"
 #include "state/world.hpp"
 
@@ -27,6 +28,9 @@ public:
     // Writes snapshots/ under out_dir, each file atomically.
     void write(const std::filesystem::path& out_dir) const;
     std::size_t taken() const { return taken_.size(); }
+    // The snapshots taken so far, for a checkpoint.
+    void save(ByteWriter& out) const;
+    void restore(ByteReader& in);
 
 private:
     struct Taken {

@@ -26,7 +26,8 @@ nlohmann::json summary_json(const Scenario& s, const Engine& engine, const Packi
                             const metrics::Fabric& initial_fabric) {
     using bonds::FailureMode;
     const World& w = engine.world();
-    const double particle_steps = static_cast<double>(w.discs.size()) * static_cast<double>(w.step);
+    const double particle_steps =
+        static_cast<double>(w.discs.size()) * static_cast<double>(w.step - timing.steps_before);
     nlohmann::json tools = nlohmann::json::array();
     for (const Tool& tool : w.tools) {
         tools.push_back({{"name", tool.settings.name},

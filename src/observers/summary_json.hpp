@@ -1,5 +1,7 @@
 #pragma once
 // summary.json: what a run did, in numbers a script can rely on (docs/outputs.md).
+#include <cstdint>
+
 #include <nlohmann/json.hpp>
 
 #include "engines/engine.hpp"
@@ -13,6 +15,7 @@ struct RunTiming {
     double wall_time_s = 0;  // the run itself, settling excluded
     double settle_wall_time_s = 0;
     int threads = 1;
+    std::int64_t steps_before = 0;  // steps a resumed run's checkpoint had done: not in this wall time
 };
 
 // summary.json's "packing": how the bed was made (a lab test's specimen too).

@@ -47,4 +47,16 @@ void TimeseriesRecorder::sample(const World& w) {
     ++rows_;
 }
 
+void TimeseriesRecorder::save(ByteWriter& out) const {
+    out.put(times_s_), out.put(ke_J_), out.put(text_.str());
+    out.put(static_cast<std::uint64_t>(rows_)), out.put(peak_ke_J_), out.put(last_ke_J_);
+}
+
+void TimeseriesRecorder::restore(ByteReader& in) {
+    in.get(times_s_), in.get(ke_J_);
+    text_.assign_rows(in.get<std::string>());
+    rows_ = in.get<std::uint64_t>();
+    in.get(peak_ke_J_), in.get(last_ke_J_);
+}
+
 }  // namespace soilbin

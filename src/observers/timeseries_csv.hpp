@@ -6,6 +6,7 @@
 // load cell reads it (the teaching demos' bonded pairs).
 #include <vector>
 
+#include "checkpoint/byte_archive.hpp"
 #include "observers/csv_text.hpp"
 #include "state/world.hpp"
 
@@ -22,6 +23,9 @@ public:
     std::size_t rows() const { return rows_; }
     const std::vector<double>& times_s() const { return times_s_; }
     const std::vector<double>& kinetic_energies_J() const { return ke_J_; }
+    // The rows so far, for a checkpoint; restore on a recorder made from the same World.
+    void save(ByteWriter& out) const;
+    void restore(ByteReader& in);
 
 private:
     std::vector<double> times_s_, ke_J_;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint/byte_archive.hpp"
 #include "scenario/scenario.hpp"
 #include "state/world.hpp"
 
@@ -33,6 +34,9 @@ public:
     void finish() const;
 
     std::size_t taken() const { return times_s_.size(); }
+    // The frames written so far (their files are on disk), for a checkpoint.
+    void save(ByteWriter& out) const { out.put(times_s_); }
+    void restore(ByteReader& in) { in.get(times_s_); }
 
 private:
     const Scenario& scenario_;

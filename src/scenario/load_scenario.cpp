@@ -165,6 +165,13 @@ RunSettings read_run(TomlReader& r, bool lab_test) {
     if (run.vtk_every_s > 0.0 && run.dt_s > 0.0 && run.vtk_every_s < run.dt_s)
         r.error_at("run.vtk_every_s", "run.vtk_every_s = " + number_text(run.vtk_every_s) +
                                           " must be 0 (no VTK frames) or at least run.dt_s = " + number_text(run.dt_s));
+    run.checkpoint_every_s =
+        optional_or(r, "run.checkpoint_every_s", "s, interval of checkpoint.bin for --resume, 0: none", kNonNegative,
+                    run.checkpoint_every_s);
+    if (run.checkpoint_every_s > 0.0 && run.dt_s > 0.0 && run.checkpoint_every_s < run.dt_s)
+        r.error_at("run.checkpoint_every_s",
+                   "run.checkpoint_every_s = " + number_text(run.checkpoint_every_s) +
+                       " must be 0 (no checkpoints) or at least run.dt_s = " + number_text(run.dt_s));
     // A frame is taken at a step, so frames closer than a step would repeat one.
     if (run.frames_every_s > 0.0 && run.dt_s > 0.0 && run.frames_every_s < run.dt_s)
         r.error_at("run.frames_every_s", "run.frames_every_s = " + number_text(run.frames_every_s) +

@@ -30,6 +30,9 @@ struct RunSettings {
     double frames_every_s = 0.0;
     // Interval of the VTK frames for ParaView (vtk/, *.pvd; docs/outputs.md); 0: none.
     double vtk_every_s = 0.0;
+    // Interval of checkpoint.bin, the run's whole state for `soilbin run
+    // --resume` (docs/outputs.md); 0: none.
+    double checkpoint_every_s = 0.0;
 };
 
 struct BinSettings {

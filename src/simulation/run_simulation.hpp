@@ -24,6 +24,10 @@ struct RunOptions {
     // it exists, else prepared and saved there. Empty: the run prepares its own.
     std::filesystem::path shared_bed_file;
     std::string bed_key;  // the scenario's bed_key(), with a shared bed
+    // Go on from out_dir/checkpoint.bin (run.checkpoint_every_s), which must
+    // be of this scenario (resolved_scenario_toml) and engine, instead of
+    // preparing a bed.
+    bool resume = false;
 };
 
 // The bed a run starts from: the shared bed where options name one that
@@ -33,7 +37,7 @@ PreparedPacking prepared_bed(const Scenario& scenario, const RunOptions& options
                              double& settle_wall_time_s);
 
 // A lab test (scenario.lab) runs as lab/run_lab.hpp says instead.
-// Runs the scenario and writes summary.json, timeseries.csv,
+// Runs the scenario (or resumes it: options.resume) and writes summary.json, timeseries.csv,
 // particles_initial.csv, particles_final.csv, bonds_final.csv and snapshots/
 // to out_dir. Returns the summary. (The pictures are drawn from these files
 // afterwards: pictures::render_results.)
@@ -48,7 +52,8 @@ struct EngineRun {
 };
 
 // Runs `engine` (holding a prepared bed) for run.duration_s and writes the
-// results to options.out_dir.
+// results to options.out_dir; with run.checkpoint_every_s, checkpoint.bin
+// there as it goes (removed once the results are whole).
 EngineRun run_prepared(const Scenario& scenario, std::unique_ptr<Engine> engine, const PackingReport& packing,
                        double settle_wall_time_s, const RunOptions& options, Progress& progress);
 

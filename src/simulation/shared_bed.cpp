@@ -8,40 +8,33 @@
 
 #include <nlohmann/json.hpp>
 
+#include "checkpoint/text_hash.hpp"
 #include "observers/atomic_file.hpp"
 #include "scenario/load_scenario.hpp"
+#include "simulation/packing_report_json.hpp"
 
 namespace soilbin {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kAfterBondingKeys = {
-    "name",       "description",    "contact.kt_N_per_m", "contact.eta_t_Ns_per_m", "contact.cohesion_N",
-    "contact.dc", "run.duration_s", "run.output_every_s", "run.snapshots_s",        "run.frames_every_s",
-    "compare",    "box2d"};
-
-// The report in the bed's header, every field by its name.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PackingReport, initial_discs, trimmed_discs, carved_discs, initial_max_overlap_m,
-                                   relax_steps, settle_time_s, settle_steps, grow_steps, settled,
-                                   ke_per_disc_at_bonding_J, surface_top_m, bonds_installed)
+const std::vector<std::string> kAfterBondingKeys = {"name",
+                                                    "description",
+                                                    "contact.kt_N_per_m",
+                                                    "contact.eta_t_Ns_per_m",
+                                                    "contact.cohesion_N",
+                                                    "contact.dc",
+                                                    "run.duration_s",
+                                                    "run.output_every_s",
+                                                    "run.snapshots_s",
+                                                    "run.frames_every_s",
+                                                    "run.vtk_every_s",
+                                                    "run.checkpoint_every_s",
+                                                    "compare",
+                                                    "box2d"};
 
 namespace {
 
 constexpr char kMagic[8] = {'S', 'O', 'I', 'L', 'B', 'E', 'D', '1'};
-
-// FNV-1a, 64 bits: the same key on every build and machine (std::hash is not).
-std::uint64_t fnv1a(const std::string& text) {
-    std::uint64_t h = 14695981039346656037ull;
-    for (const unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-    return h;
-}
-
-std::string read_bytes(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
-}
 
 void erase_key(toml::table& root, const std::string& dotted) {
     const auto dot = dotted.find('.');
@@ -84,10 +77,8 @@ std::string bed_key(const fs::path& scenario_file, const std::vector<std::string
     std::ostringstream text;
     text << table;
     std::string all = text.str();
-    if (const auto file = table["packing"]["file"].value<std::string>()) all += read_bytes(*file);
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(all)));
-    return hex;
+    if (const auto file = table["packing"]["file"].value<std::string>()) all += read_whole_file(*file);
+    return text_hash(all);
 }
 
 void write_shared_bed(const fs::path& file, const std::string& key, const PreparedPacking& prepared,
@@ -123,7 +114,7 @@ void write_shared_bed(const fs::path& file, const std::string& key, const Prepar
 }
 
 SharedBed read_shared_bed(const fs::path& file, const std::string& key, const Scenario& scenario) {
-    const std::string bytes = read_bytes(file);
+    const std::string bytes = read_whole_file(file);
     std::uint64_t header_bytes = 0;
     if (bytes.size() < sizeof kMagic + sizeof header_bytes || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
         throw std::runtime_error(file.string() + ": not a soilbin bed file");

@@ -34,6 +34,10 @@ struct Discs {
         each(prescribed);
         for (auto* v : {&fx_N, &fy_N, &torque_Nm}) each(*v);
     }
+    template <class Each>
+    void for_each_array(Each each) const {
+        const_cast<Discs*>(this)->for_each_array([&](const auto& v) { each(v); });
+    }
 
     std::size_t size() const { return x_m.size(); }
     void add(Vec2 position_m, double radius_m, double mass_kg, std::uint8_t type_index);

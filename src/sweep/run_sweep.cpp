@@ -100,7 +100,10 @@ bool run_point(const Plan& plan, std::size_t index, const SweepOptions& options)
     const Point& p = plan.points[index];
     if (point_done(options.out_dir, p)) return false;
     const fs::path done = point_dir(options.out_dir, p), partial = fs::path(done.string() + ".partial");
-    fs::remove_all(partial);
+    // A point killed after a checkpoint (run.checkpoint_every_s) goes on from it; any other unfinished one starts
+    // again.
+    const bool resume = fs::exists(partial / "checkpoint.bin");
+    if (!resume) fs::remove_all(partial);
     fs::remove_all(done);  // a folder without its summary.json was not finished
     const std::vector<std::string> overrides = plan.overrides(p);
     const std::string scenario = plan.request.scenario.string();
@@ -112,6 +115,7 @@ bool run_point(const Plan& plan, std::size_t index, const SweepOptions& options)
     run.resolved_scenario_toml = resolved_scenario_text(scenario, overrides);
     run.bed_key = point_bed_key(plan, p);
     run.shared_bed_file = bed_file(options.out_dir, run.bed_key);
+    run.resume = resume;
     run_simulation(load_scenario(scenario, overrides), run);
     fs::rename(partial, done);
     return true;

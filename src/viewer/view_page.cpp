@@ -15,14 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_whole(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::runtime_error(file.string() + ": cannot read");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 // Text that sits inside a <script> element must not close it early.
 std::string script_safe(std::string text) {
     for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3))
@@ -66,20 +58,20 @@ std::string view_page(const fs::path& results_dir) {
         throw std::invalid_argument(results_dir.string() +
                                     ": no frames (frames.json, frames.bin); run the scenario with run.frames_every_s "
                                     "> 0, e.g. --set run.frames_every_s=0.01");
-    const std::string header_text = read_whole(header_file);
+    const std::string header_text = read_whole_file(header_file);
     nlohmann::json header;
     try {
         header = nlohmann::json::parse(header_text);
     } catch (const nlohmann::json::exception& e) {
         throw std::runtime_error(header_file.string() + ": not JSON (" + e.what() + ")");
     }
-    const std::string binary = read_whole(binary_file);
+    const std::string binary = read_whole_file(binary_file);
     const auto expected = header.value("/binary/total_bytes"_json_pointer, std::size_t{0});
     if (header.value("format", "") != "soilbin-frames" || binary.size() != expected)
         throw std::runtime_error(binary_file.string() + ": " + std::to_string(binary.size()) + " bytes, but " +
                                  header_file.string() + " describes " + std::to_string(expected));
     const fs::path timeseries_file = results_dir / "timeseries.csv";
-    const std::string timeseries = fs::exists(timeseries_file) ? read_whole(timeseries_file) : std::string();
+    const std::string timeseries = fs::exists(timeseries_file) ? read_whole_file(timeseries_file) : std::string();
 
     // In reverse order of where the markers sit in the page, so that a marker
     // is always found in the template and never in text already put in.

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace soilbin::testing {
 
 struct CommandResult {
@@ -32,6 +34,16 @@ inline std::string read_text(const std::string& path) {
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
+}
+
+// A summary.json less what describes the process rather than the run: its
+// wall times and speed, its threads, the engine's own bookkeeping (list
+// rebuilds, the threads' split of the discs).
+inline nlohmann::json summary_physics(const std::string& summary_file) {
+    nlohmann::json s = nlohmann::json::parse(read_text(summary_file));
+    for (const char* key : {"wall_time_s", "particle_steps_per_second", "threads", "engine_details"}) s.erase(key);
+    s["packing"].erase("settle_wall_time_s");
+    return s;
 }
 
 }  // namespace soilbin::testing

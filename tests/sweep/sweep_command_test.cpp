@@ -15,6 +15,7 @@
 
 using soilbin::testing::read_text;
 using soilbin::testing::run_soilbin;
+using soilbin::testing::summary_physics;
 namespace fs = std::filesystem;
 
 namespace {
@@ -25,12 +26,7 @@ const std::string sweep_args =
     "--vary contact.dc=0.003,0.01,0.05 --seeds 2";
 
 // A summary without what measures the machine (wall times, speed).
-nlohmann::json physics_of(const fs::path& summary) {
-    nlohmann::json s = nlohmann::json::parse(read_text(summary.string()));
-    for (const char* key : {"wall_time_s", "particle_steps_per_second"}) s.erase(key);
-    s["packing"].erase("settle_wall_time_s");
-    return s;
-}
+nlohmann::json physics_of(const fs::path& summary) { return summary_physics(summary.string()); }
 
 void check_same_tables(const fs::path& a, const fs::path& b) {
     for (const char* table : {"sweep.csv", "sweep_summary.csv"})
@@ -157,4 +153,38 @@ TEST_CASE("a batch scheduler lists the points, runs them one by one and collects
     REQUIRE(run_soilbin(args + " --point 0 --quiet").exit_code == 0);
     CHECK_THAT(run_soilbin(args + " --collect").output, Catch::Contains("2 of 2 points done"));
     CHECK(run_soilbin(args + " --point 2").exit_code == 2);
+}
+
+TEST_CASE("a sweep point killed after a checkpoint resumes from it", "[sweep][checkpoint][cli]") {
+    const fs::path out = scratch / "checkpointed";
+    fs::remove_all(out);
+    const std::string args =
+        "sweep scenarios/tests/small-bin.toml --vary contact.dc=0.01 --no-pictures --set run.duration_s=0.4 "
+        "--set run.frames_every_s=0 --set run.checkpoint_every_s=0.02 --out " +
+        out.string();
+    // The sweep and its point killed together once the point has written a checkpoint.
+    const std::string point_dir = out.string() + "/points/0_contact.dc=0.01_run.seed=1.partial";
+    const std::string cut_command = "cd " + std::string(SOILBIN_SOURCE_DIR) + " && (setsid " + SOILBIN_BINARY + " " +
+                                    args + " > /dev/null 2>&1 & pid=$!; until [ -f " + point_dir +
+                                    "/checkpoint.bin ] || ! kill -0 $pid 2> /dev/null; do sleep 0.005; done; "
+                                    "sleep 0.2; kill -9 -$pid; wait $pid)";
+    CHECK(std::system(cut_command.c_str()) != 0);
+    REQUIRE(fs::exists(point_dir + "/checkpoint.bin"));
+    const auto again = run_soilbin(args);
+    INFO(again.output);
+    REQUIRE(again.exit_code == 0);
+    const fs::path point = out / "points" / "0_contact.dc=0.01_run.seed=1";
+    CHECK_THAT(read_text((out / "logs" / "0_contact.dc=0.01_run.seed=1.log").string()),
+               Catch::Contains("resumed from"));
+    // ... to the run `soilbin run` makes.
+    const fs::path own = scratch / "checkpointed-own";
+    fs::remove_all(own);
+    REQUIRE(run_soilbin("run scenarios/tests/small-bin.toml --set contact.dc=0.01 --set run.seed=1 --set "
+                        "run.duration_s=0.4 --set run.frames_every_s=0 --set run.checkpoint_every_s=0.02 "
+                        "--no-pictures --quiet --out " +
+                        own.string())
+                .exit_code == 0);
+    for (const char* file : {"particles_final.csv", "bonds_final.csv", "timeseries.csv"})
+        CHECK(read_text((point / file).string()) == read_text((own / file).string()));
+    CHECK(physics_of(point / "summary.json") == physics_of(own / "summary.json"));
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "engines/common/close_pairs.hpp"
 #include "geometry/rigid_surfaces.hpp"
@@ -130,6 +131,22 @@ World PlainEngine::take_world() {
         world_.bonds.set_shear_spring_N(bond, spring == pair_es_.end() ? 0.0 : spring->second);
     }
     return std::move(world_);
+}
+
+std::optional<ContactHistory> PlainEngine::contact_history() const {
+    std::vector<PairSpring> springs = pair_springs();
+    std::sort(springs.begin(), springs.end(),
+              [](const PairSpring& a, const PairSpring& b) { return pair_key(a.i, a.j) < pair_key(b.i, b.j); });
+    return ContactHistory{std::move(springs), wall_es_, tool_es_};
+}
+
+void PlainEngine::restore_contact_history(const ContactHistory& history) {
+    if (history.walls_N.size() != wall_es_.size() || history.tools_N.size() != tool_es_.size())
+        throw std::invalid_argument("a contact history of other walls or tools");
+    pair_es_.clear();
+    for (const PairSpring& s : history.pairs) pair_es_[pair_key(s.i, s.j)] = s.es_N;
+    wall_es_ = history.walls_N;
+    tool_es_ = history.tools_N;
 }
 
 nlohmann::json PlainEngine::details() const {

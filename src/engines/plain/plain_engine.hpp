@@ -34,6 +34,8 @@ public:
     void set_controls(const StepControls& controls) override;
     std::vector<PairSpring> pair_springs() const override;
     World take_world() override;
+    std::optional<ContactHistory> contact_history() const override;
+    void restore_contact_history(const ContactHistory& history) override;
 
 private:
     // The pairs (i, j > i) that may act this step: those whose discs may touch

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include <omp.h>
@@ -86,6 +88,22 @@ void NeighbourList::link_bonds(const Discs& discs, const bonds::BondTable& table
             pairs_[p].bond = static_cast<std::int32_t>(b);
             es_N_[p] = table.shear_spring_N(b);  // the spring the bond was handed over with
         }
+    }
+    flag_pairs(discs, BondState(&table));
+    choose_active(discs, true);
+}
+
+void NeighbourList::restore_springs(const Discs& discs, const bonds::BondTable& table,
+                                    const std::vector<PairSpring>& springs) {
+    keep_active_history();
+    std::fill(es_N_.begin(), es_N_.end(), 0.0);
+    std::size_t p = 0;
+    for (const PairSpring& s : springs) {
+        while (p < pairs_.size() && (pairs_[p].i < s.i || (pairs_[p].i == s.i && pairs_[p].j < s.j))) ++p;
+        if (p == pairs_.size() || pairs_[p].i != s.i || pairs_[p].j != s.j)
+            throw std::logic_error("a restored spring on the pair (" + std::to_string(s.i) + ", " +
+                                   std::to_string(s.j) + "), which the neighbour list does not hold");
+        es_N_[p] = s.es_N;
     }
     flag_pairs(discs, BondState(&table));
     choose_active(discs, true);

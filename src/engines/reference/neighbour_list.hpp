@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "bonds/bond_table.hpp"
+#include "engines/common/close_pairs.hpp"
 #include "state/world.hpp"
 
 namespace soilbin::reference {
@@ -60,6 +61,11 @@ public:
     // any order in the table) and the bond's handed-over spring, then
     // refreshes (after a rebuild, where the list is not of these discs).
     void link_bonds(const Discs& discs, const bonds::BondTable& bonds);
+    // Sets every listed pair's spring to the one `springs` gives it (sorted
+    // by (i, j); a pair absent: +0), then refreshes: a checkpoint's springs
+    // on a list built afresh. Throws std::logic_error where a spring's pair
+    // is not listed (it would have to touch, and so be).
+    void restore_springs(const Discs& discs, const bonds::BondTable& bonds, const std::vector<PairSpring>& springs);
     // Where the discs were at the last refresh (every rebuild refreshes), m.
     const double* x_at_refresh() const { return x_at_refresh_.data(); }
     const double* y_at_refresh() const { return y_at_refresh_.data(); }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 #include <thread>
 #include <utility>
 
@@ -378,6 +379,22 @@ World ReferenceEngine::take_world() {
         if (const std::int32_t bond = list_.pairs()[p].bond; bond >= 0)
             table.set_shear_spring_N(bond, list_.springs_N()[p]);
     return std::move(world_);
+}
+
+std::optional<ContactHistory> ReferenceEngine::contact_history() const {
+    return ContactHistory{pair_springs(), wall_es_, tool_es_};
+}
+
+void ReferenceEngine::restore_contact_history(const ContactHistory& history) {
+    if (history.walls_N.size() != wall_es_.size() || history.tools_N.size() != tool_es_.size())
+        throw std::invalid_argument("a contact history of other walls or tools");
+    for (const auto* surfaces : {&history.walls_N, &history.tools_N})
+        for (const std::vector<double>& springs : *surfaces)
+            if (springs.size() != world_.discs.size()) throw std::invalid_argument("a contact history of other discs");
+    list_.restore_springs(world_.discs, world_.bonds, history.pairs);
+    active_pairs_changed();
+    wall_es_ = history.walls_N;
+    tool_es_ = history.tools_N;
 }
 
 nlohmann::json ReferenceEngine::details() const {

@@ -47,6 +47,8 @@ public:
     void set_controls(const StepControls& controls) override;
     std::vector<PairSpring> pair_springs() const override;
     World take_world() override;
+    std::optional<ContactHistory> contact_history() const override;
+    void restore_contact_history(const ContactHistory& history) override;
 
 private:
     // A disc's contact with a tool this step, summed into the tool's load in disc order.

@@ -1,0 +1,188 @@
+#include "checkpoint/run_checkpoint.hpp"
+
+#include <cstring>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "checkpoint/byte_archive.hpp"
+#include "checkpoint/text_hash.hpp"
+#include "observers/atomic_file.hpp"
+#include "simulation/packing_report_json.hpp"
+
+namespace soilbin {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kMagic[8] = {'S', 'O', 'I', 'L', 'C', 'K', 'P', 'T'};
+
+void put_world(ByteWriter& out, const World& w) {
+    w.discs.for_each_array([&](const auto& v) { out.put(v); });
+    const bonds::BondTable& b = w.bonds;
+    std::vector<std::int32_t> i(b.size()), j(b.size());
+    std::vector<std::uint8_t> mode(b.size());
+    std::vector<double> failure_time_s(b.size()), spring_N(b.size());
+    for (std::size_t k = 0; k < b.size(); ++k) {
+        const auto bond = static_cast<std::int32_t>(k);
+        i[k] = b.first(bond), j[k] = b.second(bond);
+        mode[k] = static_cast<std::uint8_t>(b.mode(bond));
+        failure_time_s[k] = b.failure_time_s(bond), spring_N[k] = b.shear_spring_N(bond);
+    }
+    for (const auto* v : {&i, &j}) out.put(*v);
+    out.put(mode);
+    for (const auto* v : {&failure_time_s, &spring_N}) out.put(*v);
+    out.put(static_cast<std::uint64_t>(w.tools.size()));
+    for (const Tool& t : w.tools) {
+        out.put(t.offset_m), out.put(t.velocity_m_per_s), out.put(t.force_N), out.put(t.moment_Nm);
+        out.put(t.peak_force_N), out.put(t.peak_abs_force_N), out.put(t.work_on_soil_J);
+    }
+    out.put(w.time_s), out.put(w.step);
+    out.put(static_cast<std::uint64_t>(w.touching_pairs)), out.put(static_cast<std::uint64_t>(w.tool_contacts));
+}
+
+World get_world(ByteReader& in, const Scenario& scenario) {
+    World w;
+    std::size_t discs = 0;
+    bool first = true;
+    w.discs.for_each_array([&](auto& v) {
+        in.get(v);
+        if (!first && v.size() != discs)
+            throw std::invalid_argument(in.source() + ": the discs' arrays differ in length");
+        discs = v.size(), first = false;
+    });
+    std::vector<std::int32_t> i, j;
+    std::vector<std::uint8_t> mode;
+    std::vector<double> failure_time_s, spring_N;
+    in.get(i), in.get(j), in.get(mode), in.get(failure_time_s), in.get(spring_N);
+    const std::size_t bonds = i.size();
+    if (j.size() != bonds || mode.size() != bonds || failure_time_s.size() != bonds || spring_N.size() != bonds)
+        throw std::invalid_argument(in.source() + ": the bonds' arrays differ in length");
+    for (std::size_t k = 0; k < bonds; ++k) {
+        if (i[k] < 0 || j[k] <= i[k] || static_cast<std::size_t>(j[k]) >= discs || mode[k] >= bonds::kFailureModeCount)
+            throw std::invalid_argument(in.source() + ": bond " + std::to_string(k) + " is not a bond of these discs");
+        const std::int32_t bond = w.bonds.install(i[k], j[k], spring_N[k]);
+        if (const auto m = static_cast<bonds::FailureMode>(mode[k]); m != bonds::FailureMode::none)
+            w.bonds.record_failure(bond, m, failure_time_s[k]);
+    }
+    w.tools = tools_at_start(scenario);
+    if (in.get<std::uint64_t>() != w.tools.size())
+        throw std::invalid_argument(in.source() + ": a checkpoint with other tools than the scenario's");
+    for (Tool& t : w.tools) {
+        in.get(t.offset_m), in.get(t.velocity_m_per_s), in.get(t.force_N), in.get(t.moment_Nm);
+        in.get(t.peak_force_N), in.get(t.peak_abs_force_N), in.get(t.work_on_soil_J);
+    }
+    in.get(w.time_s), in.get(w.step);
+    w.touching_pairs = in.get<std::uint64_t>();
+    w.tool_contacts = in.get<std::uint64_t>();
+    return w;
+}
+
+void put_contacts(ByteWriter& out, const ContactHistory& h) {
+    std::vector<std::int32_t> i, j;
+    std::vector<double> es;
+    for (const PairSpring& s : h.pairs) i.push_back(s.i), j.push_back(s.j), es.push_back(s.es_N);
+    out.put(i), out.put(j), out.put(es);
+    for (const auto* surfaces : {&h.walls_N, &h.tools_N}) {
+        out.put(static_cast<std::uint64_t>(surfaces->size()));
+        for (const std::vector<double>& springs : *surfaces) out.put(springs);
+    }
+}
+
+ContactHistory get_contacts(ByteReader& in) {
+    ContactHistory h;
+    std::vector<std::int32_t> i, j;
+    std::vector<double> es;
+    in.get(i), in.get(j), in.get(es);
+    if (j.size() != i.size() || es.size() != i.size())
+        throw std::invalid_argument(in.source() + ": the contact springs' arrays differ in length");
+    for (std::size_t k = 0; k < i.size(); ++k) h.pairs.push_back({i[k], j[k], es[k]});
+    for (auto* surfaces : {&h.walls_N, &h.tools_N}) {
+        surfaces->resize(in.get<std::uint64_t>());
+        for (std::vector<double>& springs : *surfaces) in.get(springs);
+    }
+    return h;
+}
+
+// The header's fields from the file's bytes; `in` is left after them.
+CheckpointHeader get_header(const std::string& bytes, ByteReader& in, const fs::path& file) {
+    if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+        throw std::invalid_argument(file.string() + ": not a soilbin checkpoint");
+    char magic[sizeof kMagic];
+    in.get(magic);
+    CheckpointHeader h;
+    in.get(h.format);
+    if (h.format != kCheckpointFormat)
+        throw std::invalid_argument(file.string() + ": a checkpoint of format " + std::to_string(h.format) +
+                                    "; this soilbin reads format " + std::to_string(kCheckpointFormat) +
+                                    " only (run the scenario again from the start)");
+    in.get(h.scenario_toml);
+    in.get(h.engine);
+    return h;
+}
+
+std::string read_checkpoint_bytes(const fs::path& file) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec))
+        throw std::invalid_argument(file.string() +
+                                    ": no checkpoint (a run writes one where run.checkpoint_every_s > 0)");
+    return read_whole_file(file);
+}
+
+}  // namespace
+
+std::string scenario_fingerprint(const std::string& resolved_toml) {
+    const std::size_t first_line_end = resolved_toml.rfind('#', 0) == 0 ? resolved_toml.find('\n') : std::string::npos;
+    return text_hash(first_line_end == std::string::npos ? std::string_view(resolved_toml)
+                                                         : std::string_view(resolved_toml).substr(first_line_end + 1));
+}
+
+void write_checkpoint(const fs::path& file, const RunCheckpoint& c) {
+    ByteWriter out;
+    char magic[sizeof kMagic];
+    std::memcpy(magic, kMagic, sizeof kMagic);
+    out.put(magic);
+    out.put(kCheckpointFormat);
+    out.put(c.header.scenario_toml);
+    out.put(c.header.engine);
+    out.put(c.steps_done);
+    out.put(nlohmann::json(c.packing).dump());
+    out.put(c.settle_wall_time_s);
+    put_world(out, c.start);
+    put_world(out, c.now);
+    put_contacts(out, c.contacts);
+    out.put(c.recorders);
+    write_file_atomically(file, out.bytes());
+}
+
+CheckpointHeader read_checkpoint_header(const fs::path& file) {
+    const std::string bytes = read_checkpoint_bytes(file);
+    ByteReader in(bytes, file.string());
+    return get_header(bytes, in, file);
+}
+
+RunCheckpoint read_checkpoint(const fs::path& file, const Scenario& scenario) {
+    const std::string bytes = read_checkpoint_bytes(file);
+    ByteReader in(bytes, file.string());
+    RunCheckpoint c;
+    c.header = get_header(bytes, in, file);
+    in.get(c.steps_done);
+    const std::string packing = in.get<std::string>();
+    try {
+        c.packing = nlohmann::json::parse(packing).get<PackingReport>();
+    } catch (const nlohmann::json::exception& e) {
+        throw std::invalid_argument(file.string() + ": its packing report does not read: " + e.what());
+    }
+    in.get(c.settle_wall_time_s);
+    c.start = get_world(in, scenario);
+    c.now = get_world(in, scenario);
+    if (c.now.discs.size() != c.start.discs.size() || c.now.bonds.size() != c.start.bonds.size())
+        throw std::invalid_argument(file.string() + ": its World now and at t = 0 hold other discs or bonds");
+    c.contacts = get_contacts(in);
+    in.get(c.recorders);
+    if (!in.at_end()) throw std::invalid_argument(file.string() + ": bytes after the checkpoint's end");
+    return c;
+}
+
+}  // namespace soilbin
