@@ -105,7 +105,9 @@ ContactHistory get_contacts(ByteReader& in) {
     return h;
 }
 
-// The header's fields from the file's bytes; `in` is left after them.
+// The header's fields from the file's bytes, once the magic, the format and
+// the checksum (the last 8 bytes: fnv1a64 of all before) hold; `in` reads the
+// bytes before the checksum and is left after the header.
 CheckpointHeader get_header(const std::string& bytes, ByteReader& in, const fs::path& file) {
     if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
         throw std::invalid_argument(file.string() + ": not a soilbin checkpoint");
@@ -117,6 +119,16 @@ CheckpointHeader get_header(const std::string& bytes, ByteReader& in, const fs::
         throw std::invalid_argument(file.string() + ": a checkpoint of format " + std::to_string(h.format) +
                                     "; this soilbin reads format " + std::to_string(kCheckpointFormat) +
                                     " only (run the scenario again from the start)");
+    std::uint64_t checksum = 0;
+    if (bytes.size() >= sizeof kMagic + sizeof h.format + sizeof checksum)
+        std::memcpy(&checksum, bytes.data() + bytes.size() - sizeof checksum, sizeof checksum);
+    if (bytes.size() < sizeof kMagic + sizeof h.format + sizeof checksum ||
+        checksum != fnv1a64(std::string_view(bytes).substr(0, bytes.size() - sizeof checksum)))
+        throw std::invalid_argument(file.string() +
+                                    ": its checksum does not match its contents (a damaged or partly copied file)");
+    in = ByteReader(std::string_view(bytes).substr(0, bytes.size() - sizeof checksum), file.string());
+    in.get(magic);
+    in.get(h.format);
     in.get(h.scenario_toml);
     in.get(h.engine);
     return h;
@@ -153,6 +165,7 @@ void write_checkpoint(const fs::path& file, const RunCheckpoint& c) {
     put_world(out, c.now);
     put_contacts(out, c.contacts);
     out.put(c.recorders);
+    out.put(fnv1a64(out.bytes()));
     write_file_atomically(file, out.bytes());
 }
 

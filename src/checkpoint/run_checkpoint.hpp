@@ -11,7 +11,8 @@
 // World at t = 0 (the bonded bed, which displacements, the fabric and the
 // energy bound are measured from) and the World now (discs, bonds with their
 // state and springs, each tool's pose and what it felt, the clock), the
-// engine's contact springs, and the recorders' state (run_recorders.hpp).
+// engine's contact springs, and the recorders' state; last, a checksum of all
+// before it (fnv1a64), so that a damaged file is refused before it is read.
 // No neighbour list is saved: the kernel's bits do not depend on when its
 // lists are rebuilt, so the resumed engine builds its own.
 #include <cstdint>

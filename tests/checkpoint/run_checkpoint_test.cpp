@@ -1,6 +1,6 @@
 // Checkpoints: a run killed at a random step and resumed writes the files an
 // uninterrupted run writes; a checkpoint round-trips bit for bit; and one of
-// another scenario, another format or cut short is refused, the folder left
+// another scenario, another format, damaged or cut short is refused, the folder left
 // as it was.
 #include <catch2/catch.hpp>
 
@@ -18,6 +18,7 @@
 using namespace soilbin;
 using soilbin::testing::read_text;
 using soilbin::testing::run_soilbin;
+using soilbin::testing::run_soilbin_killed_after;
 using soilbin::testing::summary_physics;
 namespace fs = std::filesystem;
 
@@ -36,12 +37,9 @@ const std::string run_args =
 // checkpoint appears; returns whether it was still running then.
 bool killed_run(const fs::path& out, int threads, int delay_ms) {
     fs::remove_all(out);
-    const std::string command = "cd " + std::string(SOILBIN_SOURCE_DIR) + " && (" + SOILBIN_BINARY + " " + run_args +
-                                " --threads " + std::to_string(threads) + " --out " + out.string() +
-                                " > /dev/null 2>&1 & pid=$!; until [ -f " + (out / "checkpoint.bin").string() +
-                                " ] || ! kill -0 $pid 2> /dev/null; do sleep 0.005; done; sleep " +
-                                std::to_string(delay_ms / 1000.0) + "; kill -9 $pid; wait $pid)";
-    const int status = std::system(command.c_str());
+    const int status =
+        run_soilbin_killed_after(run_args + " --threads " + std::to_string(threads) + " --out " + out.string(),
+                                 (out / "checkpoint.bin").string(), delay_ms / 1000.0);
     return status != 0 && !fs::exists(out / "summary.json");
 }
 
@@ -122,9 +120,13 @@ TEST_CASE("a checkpoint of another scenario, format or length is refused, and le
     other[8] = static_cast<char>(other[8] + 1);
     write_file_atomically(file, other);
     refused(resume(""), "a checkpoint of format 2");
-    // Cut short, as a copy interrupted would leave it; and not a checkpoint at all.
+    // Cut short, as a copy interrupted would leave it, or one byte changed; and not a checkpoint at all.
     write_file_atomically(file, saved.substr(0, saved.size() / 2));
-    refused(resume(""), "cut short");
+    refused(resume(""), "a damaged or partly copied file");
+    other = saved;
+    other[other.size() / 2] = static_cast<char>(other[other.size() / 2] ^ 0x10);
+    write_file_atomically(file, other);
+    refused(resume(""), "its checksum does not match");
     write_file_atomically(file, "not a checkpoint");
     refused(resume(""), "not a soilbin checkpoint");
     write_file_atomically(file, saved);

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -27,6 +28,18 @@ inline CommandResult run_soilbin(const std::string& arguments, const std::string
     const int status = pclose(pipe);
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return result;
+}
+
+// Runs `soilbin ARGUMENTS` in a process group of its own and kills the whole
+// group (kill -9) `delay_s` after a file matching `pattern` (a shell glob)
+// appears, or not at all if the command ends first; returns std::system's
+// status (non-zero when the kill landed).
+inline int run_soilbin_killed_after(const std::string& arguments, const std::string& pattern, double delay_s) {
+    const std::string command = std::string("cd ") + SOILBIN_SOURCE_DIR + " && (setsid " + SOILBIN_BINARY + " " +
+                                arguments + " > /dev/null 2>&1 & pid=$!; until ls " + pattern +
+                                " > /dev/null 2>&1 || ! kill -0 $pid 2> /dev/null; do sleep 0.002; done; sleep " +
+                                std::to_string(delay_s) + "; kill -9 -$pid 2> /dev/null; wait $pid)";
+    return std::system(command.c_str());
 }
 
 inline std::string read_text(const std::string& path) {

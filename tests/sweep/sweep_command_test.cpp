@@ -15,6 +15,7 @@
 
 using soilbin::testing::read_text;
 using soilbin::testing::run_soilbin;
+using soilbin::testing::run_soilbin_killed_after;
 using soilbin::testing::summary_physics;
 namespace fs = std::filesystem;
 
@@ -88,12 +89,8 @@ TEST_CASE("a sweep's points are the runs `soilbin run` makes, whatever the jobs"
         // first point has saved its settled bed: the kill lands with that
         // point running, however fast the machine (the points after a bed
         // are quick).
-        const std::string cut_command = "cd " + std::string(SOILBIN_SOURCE_DIR) + " && (setsid " + SOILBIN_BINARY +
-                                        " " + sweep_args + " --jobs 1 --out " + killed.string() +
-                                        " > /dev/null 2>&1 & pid=$!; until ls " + killed.string() +
-                                        "/beds/*.bed > /dev/null 2>&1; do sleep 0.001; done; kill -9 "
-                                        "-$pid; wait $pid)";
-        const int cut = std::system(cut_command.c_str());
+        const int cut = run_soilbin_killed_after(sweep_args + " --jobs 1 --out " + killed.string(),
+                                                 killed.string() + "/beds/*.bed", 0.0);
         CHECK(cut != 0);
         CHECK_FALSE(fs::exists(killed / "sweep.csv"));
         const auto resumed = run_soilbin(sweep_args + " --jobs 2 --out " + killed.string());
@@ -164,11 +161,7 @@ TEST_CASE("a sweep point killed after a checkpoint resumes from it", "[sweep][ch
         out.string();
     // The sweep and its point killed together once the point has written a checkpoint.
     const std::string point_dir = out.string() + "/points/0_contact.dc=0.01_run.seed=1.partial";
-    const std::string cut_command = "cd " + std::string(SOILBIN_SOURCE_DIR) + " && (setsid " + SOILBIN_BINARY + " " +
-                                    args + " > /dev/null 2>&1 & pid=$!; until [ -f " + point_dir +
-                                    "/checkpoint.bin ] || ! kill -0 $pid 2> /dev/null; do sleep 0.005; done; "
-                                    "sleep 0.2; kill -9 -$pid; wait $pid)";
-    CHECK(std::system(cut_command.c_str()) != 0);
+    CHECK(run_soilbin_killed_after(args, point_dir + "/checkpoint.bin", 0.2) != 0);
     REQUIRE(fs::exists(point_dir + "/checkpoint.bin"));
     const auto again = run_soilbin(args);
     INFO(again.output);
