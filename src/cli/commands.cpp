@@ -205,6 +205,10 @@ int command_compare(const Arguments& a, bool ensemble_wanted) {
     std::vector<std::string> box2d_overrides = a.overrides;
     box2d_overrides.insert(box2d_overrides.end(), a.box2d_overrides.begin(), a.box2d_overrides.end());
     const Scenario box2d = load_scenario(a.scenario, box2d_overrides);
+    if (reference.run.checkpoint_every_s > 0.0 || box2d.run.checkpoint_every_s > 0.0)
+        throw std::invalid_argument(
+            "compare writes no checkpoints (the box2d engine cannot): set "
+            "run.checkpoint_every_s = 0 (--set run.checkpoint_every_s=0)");
     CompareOptions options;
     options.out_dir = a.out_dir.empty() ? std::filesystem::path("results") / (reference.name + "-compare")
                                         : std::filesystem::path(a.out_dir);

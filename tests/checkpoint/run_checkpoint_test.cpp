@@ -140,6 +140,11 @@ TEST_CASE("a checkpoint of another scenario, format or length is refused, and le
     CHECK(b2d.exit_code == 2);
     CHECK_THAT(b2d.output, Catch::Contains("cannot write checkpoints"));
     CHECK_FALSE(fs::exists(box2d));
+    const auto compared = run_soilbin(
+        "compare scenarios/tests/small-bin.toml --set run.checkpoint_every_s=0.01 --quiet --out " + box2d.string());
+    CHECK(compared.exit_code == 2);
+    CHECK_THAT(compared.output, Catch::Contains("compare writes no checkpoints"));
+    CHECK_FALSE(fs::exists(box2d));
     // The checkpoint itself still resumes.
     const auto ok = run_soilbin(resume(""));
     INFO(ok.output);
