@@ -98,6 +98,7 @@ add_library(soilbin_core STATIC
   src/compare/compare_ensembles.cpp
   src/compare/ensemble_rule.cpp
   src/compare/student_t.cpp
+  src/compare/rebound.cpp
   src/checkpoint/run_checkpoint.cpp
   src/observers/snapshots.cpp
   src/observers/frames_file.cpp
@@ -294,6 +295,7 @@ if(SOILBIN_TESTS)
     tests/compare/compare_engines_test.cpp
     tests/compare/compare_ensembles_test.cpp
     tests/compare/ensemble_rule_test.cpp
+    tests/compare/rebound_test.cpp
     tests/pictures/pixel_map_test.cpp
     tests/pictures/plot_test.cpp
     tests/pictures/surface_profile_test.cpp

@@ -9,6 +9,7 @@
 
 #include "compare/ensemble_rule.hpp"
 #include "compare/metrics.hpp"
+#include "compare/rebound.hpp"
 #include "observers/atomic_file.hpp"
 #include "observers/frames_reader.hpp"
 #include "pictures/render_results.hpp"
@@ -217,6 +218,12 @@ CompareResult compare_ensembles(const Scenario& ref_given, const Scenario& b2d_g
                                                                 b.timeseries.kinetic_energies_J());
                              }));
     if (parted) stats[stats.size() - 1].verdict = stats[stats.size() - 2].verdict = false;
+    // Not chaotic: one run each, the same to float rounding (floor: 0.005 and 1 %).
+    stats.push_back({"micro.rebound_restitution",
+                     "-",
+                     {rebound_restitution(ref_s, "reference")},
+                     {rebound_restitution(b2d_s, "box2d", box2d_factory)},
+                     {0.005, 0.01}});
 
     const auto judged = static_cast<std::size_t>(
         std::count_if(stats.begin(), stats.end(), [](const EnsembleStatistic& s) { return s.verdict; }));

@@ -63,7 +63,7 @@ TEST_CASE("compare --seeds: the hybrid lies within the reference's spread on the
     CHECK(fs::exists(out / "compare.md"));
 }
 
-TEST_CASE("compare --seeds fails a hybrid with no cohesion, a faster tool or a broken torque",
+TEST_CASE("compare --seeds fails a hybrid with no cohesion, a faster tool, linear joints or a broken torque",
           "[compare][ensemble][slow]") {
     SECTION("no cohesion: eq. 5 becomes eq. 10") {
         const CompareResult r = compare("shear", {"contact.cohesion_N=0"});
@@ -76,6 +76,12 @@ TEST_CASE("compare --seeds fails a hybrid with no cohesion, a faster tool or a b
         show(r);
         CHECK_FALSE(r.pass);
         CHECK(verdict(r, "tools.shank.work_on_soil") == "FAIL");
+    }
+    SECTION("the linear joints instead of Fig. 5's: the bed cannot tell, the rebound can") {
+        const CompareResult r = compare("joints", {"contact.joints=linear"});
+        show(r);
+        CHECK_FALSE(r.pass);
+        CHECK(verdict(r, "micro.rebound_restitution") == "FAIL");
     }
     SECTION("torques scaled by the length factor once instead of twice") {
         const CompareResult r = compare("torque", {}, [](const Scenario& s, World w) -> std::unique_ptr<Engine> {
