@@ -27,7 +27,7 @@ public:
     void put(const std::vector<T>& values) {
         static_assert(std::is_trivially_copyable_v<T>);
         put(static_cast<std::uint64_t>(values.size()));
-        bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+        if (!values.empty()) bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
     }
     void put(const std::string& text) {
         put(static_cast<std::uint64_t>(text.size()));
@@ -84,6 +84,7 @@ private:
         return n;
     }
     void take(void* out, std::size_t n) {
+        if (n == 0) return;  // an empty vector's data() may be null, which memcpy may not be given
         if (bytes_.size() - at_ < n) cut_short();
         std::memcpy(out, bytes_.data() + at_, n);
         at_ += n;
