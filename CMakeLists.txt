@@ -100,6 +100,7 @@ add_library(soilbin_core STATIC
   src/compare/student_t.cpp
   src/compare/rebound.cpp
   src/checkpoint/run_checkpoint.cpp
+  src/checkpoint/world_bytes.cpp
   src/observers/snapshots.cpp
   src/observers/frames_file.cpp
   src/observers/frames_reader.cpp

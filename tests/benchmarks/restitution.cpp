@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "engines/engine.hpp"
+#include "compare/rebound.hpp"
 #include "support/paper_soil.hpp"
 
 using namespace soilbin;
@@ -19,18 +19,10 @@ int main() {
         const bool fig5 = joints == bonds::NormalJoints::fig5;
         std::printf("| %s | %.4f |", fig5 ? "fig5" : "linear", std::exp(-std::numbers::pi / (fig5 ? 2.0 : 1.0)));
         for (const double dt_s : {4e-5, 2e-5, 1e-5, 5e-6, 1e-6}) {
-            Scenario s = testing::paper_soil_scenario();
+            Scenario s = testing::paper_soil_scenario();  // the smallest disc: 7 mm
             s.contact.joints = joints;
             s.run.dt_s = dt_s;
-            s.bin.depth_m = 0.02;  // the disc near Box2D's origin, as in the micro cases
-            World w;
-            const double r_m = 0.0035, v0_m_per_s = 0.5;
-            testing::add_small_disc(w, {0.0, -s.bin.depth_m + r_m + 1e-5});
-            w.discs.vy_m_per_s = {-v0_m_per_s};
-            auto engine = make_engine("reference", s, std::move(w));
-            const auto steps = static_cast<int>(std::ceil(2e-2 / dt_s));  // long after it has left the floor
-            for (int k = 0; k < steps; ++k) engine->step();
-            std::printf(" %.4f |", engine->world().discs.vy_m_per_s[0] / v0_m_per_s);
+            std::printf(" %.4f |", rebound_restitution(s, "reference"));
         }
         std::printf("\n");
     }

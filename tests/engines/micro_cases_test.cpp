@@ -10,6 +10,7 @@
 #include <functional>
 #include <numbers>
 
+#include "compare/rebound.hpp"
 #include "engines/common/close_pairs.hpp"
 #include "engines/engine.hpp"
 #include "support/paper_soil.hpp"
@@ -179,22 +180,6 @@ TEST_CASE("a bond installed on a sheared contact keeps its friction spring, hand
     CHECK(engine->world().discs.torque_Nm[1] / r == Approx(es_N).epsilon(tolerance(name)));
 }
 
-namespace {
-// Drops a 7 mm disc onto the floor at v0 without gravity and returns its
-// speed once it has left the floor again.
-double rebound_speed(const std::string& name, Scenario s, double v0) {
-    s.bin.depth_m = 0.02;  // keeps the disc close to Box2D's origin (the bin's mid-depth)
-    World w;
-    testing::add_small_disc(w, {0.0, -s.bin.depth_m + r + 1e-5});
-    w.discs.vy_m_per_s = {-v0};
-    auto engine = make_engine(name, s, std::move(w));
-    const auto steps = static_cast<int>(std::ceil(2e-2 / s.run.dt_s));
-    for (int k = 0; k < steps; ++k) engine->step();
-    REQUIRE(engine->world().discs.y_m[0] > -s.bin.depth_m + r);  // airborne again
-    return engine->world().discs.vy_m_per_s[0];
-}
-}  // namespace
-
 TEST_CASE("a disc dropped on the floor rebounds with a linear spring-dashpot's restitution", "[micro][rebound]") {
     // Against a rigid floor the oscillator has mass m: zeta = eta / (2 sqrt(m k)),
     // e = exp(-pi zeta / sqrt(1 - zeta^2)). With eta = sqrt(2 m_2 k) and m = m_2,
@@ -205,12 +190,11 @@ TEST_CASE("a disc dropped on the floor rebounds with a linear spring-dashpot's r
     Scenario s = testing::paper_soil_scenario();
     s.contact.joints = bonds::NormalJoints::linear;
     s.run.dt_s = 1e-6;
-    const double v0 = 0.5;
-    CHECK(rebound_speed(name, s, v0) / v0 == Approx(std::exp(-std::numbers::pi)).epsilon(0.02));
+    CHECK(rebound_restitution(s, name) == Approx(std::exp(-std::numbers::pi)).epsilon(0.02));
     // A lighter dashpot: eta = 20 N s/m, zeta = 20 / (2 sqrt(0.023 * 9e5)) = 0.0695.
     s.contact.eta_n_Ns_per_m = 20.0;
     const double zeta = 20.0 / (2.0 * std::sqrt(0.023 * 9e5));
-    CHECK(rebound_speed(name, s, v0) / v0 ==
+    CHECK(rebound_restitution(s, name) ==
           Approx(std::exp(-std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta))).epsilon(0.01));
 }
 
@@ -241,19 +225,19 @@ TEST_CASE("a disc dropped on the floor rebounds with Fig. 5's restitution: the d
     Scenario s = testing::paper_soil_scenario();
     REQUIRE(s.contact.joints == bonds::NormalJoints::fig5);
     s.run.dt_s = 1e-6;
-    const double v0 = 0.5, m = 0.023, k = 9e5;
+    const double m = 0.023, k = 9e5;
     // Table 2's eta = sqrt(2 m_2 k) = 203.5 N s/m, zeta = 1/sqrt(2): the force
     // vanishes at wd t = pi/2, where e = exp(-pi/2) = 0.208 (the linear law's: exp(-pi) = 0.043).
     const double eta = std::sqrt(2 * m * k);
     const double e = clamped_restitution(m, k, eta);
     CHECK(e == Approx(std::exp(-std::numbers::pi / 2)).epsilon(1e-9));
-    CHECK(rebound_speed(name, s, v0) / v0 == Approx(e).epsilon(0.005));
+    CHECK(rebound_restitution(s, name) == Approx(e).epsilon(0.005));
     // A lighter dashpot, 20 N s/m: nearer to elastic, and nearer to the linear law.
     s.contact.eta_n_Ns_per_m = 20.0;
     const double e_light = clamped_restitution(m, k, 20.0);
     const double zeta = 20.0 / (2.0 * std::sqrt(m * k));
     CHECK(e_light > std::exp(-std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta)));
-    CHECK(rebound_speed(name, s, v0) / v0 == Approx(e_light).epsilon(0.005));
+    CHECK(rebound_restitution(s, name) == Approx(e_light).epsilon(0.005));
 }
 
 TEST_CASE("a resting column of discs carries its own weight at each contact", "[micro][column]") {

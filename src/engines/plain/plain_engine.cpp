@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include "engines/common/close_pairs.hpp"
 #include "geometry/rigid_surfaces.hpp"
@@ -141,8 +140,7 @@ std::optional<ContactHistory> PlainEngine::contact_history() const {
 }
 
 void PlainEngine::restore_contact_history(const ContactHistory& history) {
-    if (history.walls_N.size() != wall_es_.size() || history.tools_N.size() != tool_es_.size())
-        throw std::invalid_argument("a contact history of other walls or tools");
+    check_contact_history(history, wall_es_.size(), tool_es_.size(), world_.discs.size());
     pair_es_.clear();
     for (const PairSpring& s : history.pairs) pair_es_[pair_key(s.i, s.j)] = s.es_N;
     wall_es_ = history.walls_N;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <stdexcept>
 #include <thread>
 #include <utility>
 
@@ -386,11 +385,7 @@ std::optional<ContactHistory> ReferenceEngine::contact_history() const {
 }
 
 void ReferenceEngine::restore_contact_history(const ContactHistory& history) {
-    if (history.walls_N.size() != wall_es_.size() || history.tools_N.size() != tool_es_.size())
-        throw std::invalid_argument("a contact history of other walls or tools");
-    for (const auto* surfaces : {&history.walls_N, &history.tools_N})
-        for (const std::vector<double>& springs : *surfaces)
-            if (springs.size() != world_.discs.size()) throw std::invalid_argument("a contact history of other discs");
+    check_contact_history(history, wall_es_.size(), tool_es_.size(), world_.discs.size());
     list_.restore_springs(world_.discs, world_.bonds, history.pairs);
     active_pairs_changed();
     wall_es_ = history.walls_N;
